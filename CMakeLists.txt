@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(wcbsmpm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WCBSMPM_BUILD_TESTS "Build the verification suite" ON)
+option(WCBSMPM_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+
+# Every dependency is a Debian package (ci/install_deps.sh); nothing is downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Warnings as an interface target, not global flags.
+add_library(wcbsmpm_warnings INTERFACE)
+target_compile_options(wcbsmpm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+add_subdirectory(solver)
+if(WCBSMPM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(verification)
+endif()

@@ -1,0 +1,35 @@
+# The solver library (linked once by the CLI, the tests and the benchmarks) and the wcbsmpm executable.
+
+# Version header, regenerated at every build so the git hash is never stale.
+set(WCBSMPM_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/wcbsmpm/version.hpp)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
+add_custom_target(wcbsmpm_version
+  COMMAND ${CMAKE_COMMAND}
+    -DOUTPUT=${WCBSMPM_VERSION_HEADER}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DVERSION=${PROJECT_VERSION}
+    -DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}}"
+    -P ${PROJECT_SOURCE_DIR}/solver/write_version.cmake
+  BYPRODUCTS ${WCBSMPM_VERSION_HEADER}
+  COMMENT "version header")
+
+add_library(wcbsmpm_solver
+  src/bspline_basis.cpp
+  src/case_config.cpp
+  src/grid.cpp
+  src/log.cpp
+  src/output.cpp
+  src/runner.cpp
+  src/setup.cpp)
+add_dependencies(wcbsmpm_solver wcbsmpm_version)
+target_include_directories(wcbsmpm_solver PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(wcbsmpm_solver
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json wcbsmpm_warnings)
+target_sources(wcbsmpm_solver PRIVATE src/knot_vector.cpp)
+target_compile_definitions(wcbsmpm_solver PRIVATE WCBSMPM_OPENMP=1)
+
+add_executable(wcbsmpm app/wcbsmpm.cpp)
+target_link_libraries(wcbsmpm PRIVATE wcbsmpm_solver CLI11::CLI11 fmt::fmt wcbsmpm_warnings)

@@ -1,0 +1,104 @@
+// B-spline basis values and first derivatives (paper eqs. 1–3).
+//
+// Two evaluators of the same functions:
+//  * cox_de_boor(): the reference, the literal recursion of eqs. 1–3 for one
+//    basis function at one point, any order, 0/0 = 0;
+//  * SpanPolynomials<Order>: the hot-loop evaluator. On each knot span the
+//    q+1 non-zero basis functions are polynomials of degree q; their
+//    coefficients are built once from the same recursion (applied to
+//    polynomials instead of numbers) and evaluated by Horner's rule, with no
+//    division and no branch. It is tested equal to an independent oracle.
+#pragma once
+
+#include "wcbsmpm/knot_vector.hpp"
+
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace wcbsmpm {
+
+/// Value and first derivative of one basis function.
+struct BasisValue {
+  double value;
+  double derivative;
+};
+
+/// S_{i,q}(ξ) and dS_{i,q}/dξ by the Cox–de Boor recursion (eqs. 1–3), with
+/// 0/0 = 0 and the last non-empty span closed on the right. The reference
+/// evaluator: exponential cost in q, not for the hot loop.
+BasisValue cox_de_boor(const KnotVector& knots, int i, int q, double xi);
+
+/// Coefficients, per span, of the q+1 non-zero basis functions as
+/// polynomials in the local coordinate t = (ξ − ξ_k) / (ξ_{k+1} − ξ_k) ∈ [0,1].
+template <int Order>
+class SpanPolynomials {
+ public:
+  static constexpr int support = Order + 1;  ///< non-zero functions per span
+  /// coefficients[r][j]: coefficient of t^j of basis function (first + r).
+  using Coefficients = std::array<std::array<double, Order + 1>, Order + 1>;
+
+  explicit SpanPolynomials(const KnotVector& knots);
+
+  const KnotVector& knots() const { return knots_; }
+
+  /// Values S[r] and derivatives dS[r] (per unit ξ) of the basis functions
+  /// first, …, first+Order at ξ; returns first. Cost: 2(q+1)² fused
+  /// multiply-adds and one span lookup.
+  int evaluate(double xi, std::array<double, support>& S, std::array<double, support>& dS) const {
+    int k;
+    double t;
+    locate(xi, k, t);
+    const Span& span = spans_[static_cast<std::size_t>(k)];
+    for (int r = 0; r < support; ++r) {
+      const auto& c = span.coefficients[static_cast<std::size_t>(r)];
+      double value = c[Order];
+      double slope = Order * c[Order];
+      for (int j = Order - 1; j >= 0; --j) {
+        value = value * t + c[static_cast<std::size_t>(j)];
+        if (j > 0) slope = slope * t + j * c[static_cast<std::size_t>(j)];
+      }
+      S[static_cast<std::size_t>(r)] = value;
+      dS[static_cast<std::size_t>(r)] = slope * span.inverse_length;
+    }
+    return k;  // the first non-zero DOF
+  }
+
+  /// Polynomial coefficients on the span whose first non-zero function is
+  /// `first` (for tests and the report).
+  const Coefficients& coefficients(int first) const { return spans_[static_cast<std::size_t>(first)].coefficients; }
+
+ private:
+  struct Span {
+    Coefficients coefficients;
+    double inverse_length;
+  };
+
+  // Span lookup: first non-zero DOF and local coordinate. O(1) on the
+  // uniform interior (the solver's case), binary search otherwise.
+  void locate(double xi, int& first, double& t) const {
+    if (uniform_) {
+      const double u = (xi - origin_) * inverse_spacing_;
+      const double cell = std::floor(u);
+      first = static_cast<int>(cell);
+      if (first < 0) first = 0;
+      if (first > last_) first = last_;
+      t = u - first;
+    } else {
+      const int k = knots_.find_span(xi);
+      first = k - Order;
+      t = (xi - knots_.knot(k)) * spans_[static_cast<std::size_t>(first)].inverse_length;
+    }
+  }
+
+  KnotVector knots_;
+  std::vector<Span> spans_;  // indexed by the first non-zero DOF of the span
+  bool uniform_ = false;     // all non-empty spans of equal length
+  double origin_ = 0.0;
+  double inverse_spacing_ = 0.0;
+  int last_ = 0;
+};
+
+}  // namespace wcbsmpm

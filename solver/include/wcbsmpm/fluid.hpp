@@ -1,0 +1,66 @@
+// The stress physics: Tait equation of state and Newtonian viscosity (paper eqs. 15–16).
+#pragma once
+
+#include "wcbsmpm/types.hpp"
+
+#include <cmath>
+
+namespace wcbsmpm {
+
+/// Tait equation of state (eq. 16): P = ρ0 c²/γ · ((ρ/ρ0)^γ − 1).
+struct TaitEquationOfState {
+  double rho0;   ///< reference density (kg/m³)
+  double c;      ///< artificial sound speed at ρ0 (m/s)
+  double gamma;  ///< exponent (paper: 7)
+
+  /// Pressure (Pa) at density rho (kg/m³).
+  double pressure(double rho) const { return rho0 * c * c / gamma * (power(rho / rho0) - 1.0); }
+  /// Density (kg/m³) at pressure p (Pa): the inverse of pressure().
+  double density(double p) const { return rho0 * std::pow(1.0 + gamma * p / (rho0 * c * c), 1.0 / gamma); }
+  /// Sound speed √(dP/dρ) (m/s) at density rho.
+  double sound_speed(double rho) const { return c * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+
+ private:
+  // (ρ/ρ0)^γ; γ = 7 by repeated squaring (std::pow dominates the stress
+  // update otherwise).
+  double power(double r) const {
+    if (gamma == 7.0) {
+      const double r2 = r * r;
+      return r2 * r2 * r2 * r;
+    }
+    return std::pow(r, gamma);
+  }
+};
+
+/// Newtonian viscous stress (eq. 15 without the pressure): 2μ ε̇ + λ tr(ε̇) I,
+/// λ = −2μ/3 (no bulk viscosity).
+struct NewtonianViscosity {
+  double mu;  ///< dynamic viscosity (Pa s)
+
+  template <int Dim>
+  Mat<Dim> stress(const Mat<Dim>& strain_rate) const {
+    const double lambda = -2.0 * mu / 3.0;
+    return 2.0 * mu * strain_rate + lambda * strain_rate.trace() * Mat<Dim>::Identity();
+  }
+};
+
+/// The weakly compressible Newtonian fluid of the paper: σ = viscous − P I.
+struct WeaklyCompressibleFluid {
+  TaitEquationOfState eos;
+  NewtonianViscosity viscosity;
+  bool clamp_negative_pressure = false;  ///< P ← max(P, 0) (paper: off)
+
+  /// Pressure at density rho, clamped if asked.
+  double pressure(double rho) const {
+    const double p = eos.pressure(rho);
+    return (clamp_negative_pressure && p < 0.0) ? 0.0 : p;
+  }
+
+  /// Cauchy stress (Pa) from the density and the strain rate ε̇ = Δε/Δt (1/s).
+  template <int Dim>
+  Mat<Dim> stress(double p, const Mat<Dim>& strain_rate) const {
+    return viscosity.stress<Dim>(strain_rate) - p * Mat<Dim>::Identity();
+  }
+};
+
+}  // namespace wcbsmpm

@@ -1,0 +1,97 @@
+// Grid<Dim>: the DOF space of the tensor-product B-spline basis (paper Fig. 2b).
+#pragma once
+
+#include "wcbsmpm/knot_vector.hpp"
+#include "wcbsmpm/types.hpp"
+#include "wcbsmpm/weights.hpp"
+
+#include <array>
+#include <vector>
+
+namespace wcbsmpm {
+
+/// The box [0, L_0] × … of the computation, its cells and its DOFs.
+/// Fields are stored as structures of arrays, indexed by the flat DOF index
+/// I = i_0 + n_0·(i_1 + n_1·i_2).
+template <int Dim>
+class Grid {
+ public:
+  /// size: box extents (m); n_cells: cells per axis; order: B-spline order q.
+  Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int order);
+
+  int order() const { return order_; }
+  const Vec<Dim>& size() const { return size_; }
+  /// Actual cell spacing L_a / N_a per axis (m).
+  const Vec<Dim>& spacing() const { return spacing_; }
+  int n_cells(int axis) const { return n_cells_[static_cast<std::size_t>(axis)]; }
+  /// DOFs per axis, N_a + q.
+  int n_dofs(int axis) const { return n_dofs_[static_cast<std::size_t>(axis)]; }
+  std::size_t n_dofs() const { return m_I.size(); }
+  std::size_t stride(int axis) const { return stride_[static_cast<std::size_t>(axis)]; }
+  const std::array<KnotVector, Dim>& knot_vectors() const { return knots_; }
+
+  /// Flat index of the first DOF of a particle's stencil.
+  template <int Order>
+  DofIndex first_dof(const ParticleWeights<Dim, Order>& w) const {
+    DofIndex I = 0;
+    for (int a = 0; a < Dim; ++a) I += static_cast<DofIndex>(w.first[static_cast<std::size_t>(a)]) * stride(a);
+    return I;
+  }
+
+  /// Zero the fields that P2G accumulates into.
+  void clear();
+
+  // DOF fields (SI units): mass (kg), momentum (kg m/s), force (N),
+  // velocity after the update v_I^{k+1} (m/s), acceleration (m/s²), remapped
+  // momentum and velocity of step 6 (eq. 13).
+  std::vector<double> m_I;
+  std::vector<Vec<Dim>> mv_I;
+  std::vector<Vec<Dim>> f_I;
+  std::vector<Vec<Dim>> v_I;
+  std::vector<Vec<Dim>> a_I;
+  std::vector<Vec<Dim>> mv_bar_I;
+  std::vector<Vec<Dim>> v_bar_I;
+
+ private:
+  Vec<Dim> size_;
+  Vec<Dim> spacing_;
+  std::array<int, Dim> n_cells_;
+  std::array<int, Dim> n_dofs_;
+  std::array<std::size_t, Dim> stride_;
+  std::array<KnotVector, Dim> knots_;
+  int order_;
+};
+
+/// Visit the (q+1)^Dim DOFs of a particle's stencil: f(I, S_Ip, grad_S_Ip).
+template <int Dim, int Order, class F>
+inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, F&& f) {
+  constexpr int s = Order + 1;
+  const DofIndex I0 = grid.first_dof(w);
+  if constexpr (Dim == 2) {
+    const std::size_t ny = grid.stride(1);
+    for (int b = 0; b < s; ++b) {
+      const DofIndex row = I0 + static_cast<std::size_t>(b) * ny;
+      const double Sy = w.S[1][b], dSy = w.dS[1][b];
+      for (int a = 0; a < s; ++a) {
+        const Vec<2> grad(w.dS[0][a] * Sy, w.S[0][a] * dSy);
+        f(row + static_cast<std::size_t>(a), w.S[0][a] * Sy, grad);
+      }
+    }
+  } else {
+    static_assert(Dim == 3, "Dim must be 2 or 3");
+    const std::size_t ny = grid.stride(1), nz = grid.stride(2);
+    for (int c = 0; c < s; ++c) {
+      const double Sz = w.S[2][c], dSz = w.dS[2][c];
+      for (int b = 0; b < s; ++b) {
+        const DofIndex row = I0 + static_cast<std::size_t>(c) * nz + static_cast<std::size_t>(b) * ny;
+        const double Syz = w.S[1][b] * Sz, dSy_z = w.dS[1][b] * Sz, Sy_dz = w.S[1][b] * dSz;
+        for (int a = 0; a < s; ++a) {
+          const Vec<3> grad(w.dS[0][a] * Syz, w.S[0][a] * dSy_z, w.S[0][a] * Sy_dz);
+          f(row + static_cast<std::size_t>(a), w.S[0][a] * Syz, grad);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace wcbsmpm

@@ -1,0 +1,68 @@
+// Measured quantities of a run: surge front, water-level gauges and global totals (paper eqs. 17–19).
+#pragma once
+
+#include "wcbsmpm/particles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace wcbsmpm {
+
+/// Surge front L(t): the largest particle x of the fluid body. Spray is
+/// excluded by an x-gap rule: walking the particles in increasing x from the
+/// leftmost one, the front is the last x before the first gap wider than
+/// `gap` (m) in the projected x positions; gap = 0 gives the largest x of all
+/// particles. `scratch` is reused between calls.
+template <int Dim>
+double surge_front(const Particles<Dim>& particles, double gap, std::vector<double>& scratch) {
+  scratch.resize(particles.n_particles());
+  for (std::size_t p = 0; p < particles.n_particles(); ++p) scratch[p] = particles.x_p[p][0];
+  if (scratch.empty()) return 0.0;
+  if (gap <= 0.0) return *std::max_element(scratch.begin(), scratch.end());
+  std::sort(scratch.begin(), scratch.end());
+  for (std::size_t i = 0; i + 1 < scratch.size(); ++i)
+    if (scratch[i + 1] - scratch[i] > gap) return scratch[i];
+  return scratch.back();
+}
+
+/// Water level h at x_gauge: the largest particle y within the band
+/// |x_p − x_gauge| ≤ half_width (the paper's rule, one cell wide); 0 when the
+/// band holds no particle.
+template <int Dim>
+double water_level(const Particles<Dim>& particles, double x_gauge, double half_width) {
+  double h = 0.0;
+  for (std::size_t p = 0; p < particles.n_particles(); ++p)
+    if (std::abs(particles.x_p[p][0] - x_gauge) <= half_width) h = std::max(h, particles.x_p[p][1]);
+  return h;
+}
+
+/// Global totals of the particle state.
+struct Totals {
+  double mass = 0.0;            ///< kg (per unit depth in 2D)
+  double kinetic_energy = 0.0;  ///< J
+  double momentum_x = 0.0;      ///< kg m/s
+  double momentum_y = 0.0;
+  double max_speed = 0.0;       ///< m/s
+  double min_density = std::numeric_limits<double>::infinity();  ///< kg/m³
+  double max_density = 0.0;
+};
+
+template <int Dim>
+Totals totals(const Particles<Dim>& particles) {
+  Totals t;
+  for (std::size_t p = 0; p < particles.n_particles(); ++p) {
+    const double m = particles.m_p[p], v2 = particles.v_p[p].squaredNorm();
+    t.mass += m;
+    t.kinetic_energy += 0.5 * m * v2;
+    t.momentum_x += m * particles.v_p[p][0];
+    t.momentum_y += m * particles.v_p[p][1];
+    t.max_speed = std::max(t.max_speed, std::sqrt(v2));
+    t.min_density = std::min(t.min_density, particles.rho_p[p]);
+    t.max_density = std::max(t.max_density, particles.rho_p[p]);
+  }
+  return t;
+}
+
+}  // namespace wcbsmpm

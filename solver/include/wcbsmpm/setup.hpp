@@ -1,0 +1,32 @@
+// Building the solver's objects from a validated CaseConfig.
+#pragma once
+
+#include "wcbsmpm/boundary.hpp"
+#include "wcbsmpm/case_config.hpp"
+#include "wcbsmpm/fluid.hpp"
+#include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/particles.hpp"
+
+namespace wcbsmpm {
+
+/// The box and its DOF space: N_a = max(1, round(L_a/Δ)) cells, spacing L_a/N_a.
+template <int Dim>
+Grid<Dim> make_grid(const CaseConfig& config);
+
+/// The fluid blocks as particles on a regular lattice: per axis
+/// n = max(1, round(extent/spacing · ppc)) particles at the centres of equal
+/// sub-boxes, so the particle volumes add up to the block volume exactly.
+template <int Dim>
+Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, const TaitEquationOfState& eos);
+
+WeaklyCompressibleFluid make_fluid(const CaseConfig& config);
+Gate make_gate(const CaseConfig& config);
+
+template <int Dim>
+Vec<Dim> make_vector(const std::vector<double>& values) {
+  Vec<Dim> v;
+  for (int a = 0; a < Dim; ++a) v[a] = values[static_cast<std::size_t>(a)];
+  return v;
+}
+
+}  // namespace wcbsmpm

@@ -1,0 +1,131 @@
+// Stepper<Dim,Order>: runs steps 1–9 of the paper's algorithm in order; owns no physics itself.
+#pragma once
+
+#include "wcbsmpm/boundary.hpp"
+#include "wcbsmpm/fluid.hpp"
+#include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/particles.hpp"
+#include "wcbsmpm/strip_schedule.hpp"
+#include "wcbsmpm/transfer.hpp"
+#include "wcbsmpm/weights.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace wcbsmpm {
+
+/// What went wrong in a step, for the blow-up diagnostic.
+struct StepFailure {
+  bool failed = false;
+  std::string what;                 ///< "non-finite state", "particle left the box", "density out of range"
+  std::size_t particle = 0;         ///< first offending particle
+};
+
+/// Sanity bounds checked after every step.
+struct StepChecks {
+  double min_density = 0.0;  ///< kg/m³
+  double max_density = std::numeric_limits<double>::infinity();
+};
+
+/// One explicit MUSL step (SPEC §2.2) of the weakly compressible fluid.
+template <int Dim, int Order, class Fluid = WeaklyCompressibleFluid>
+class Stepper {
+ public:
+  /// relative_mass_threshold: DOFs with m_I below this fraction of the
+  /// smallest particle mass are empty.
+  Stepper(Grid<Dim> grid, Particles<Dim> particles, Fluid fluid, Vec<Dim> gravity, Gate gate,
+          double relative_mass_threshold, StepChecks checks = {})
+      : grid_(std::move(grid)),
+        particles_(std::move(particles)),
+        fluid_(fluid),
+        gravity_(gravity),
+        gate_(gate),
+        checks_(checks),
+        basis_(grid_.knot_vectors()),
+        walls_(grid_),
+        schedule_(grid_.n_cells(0), Order),
+        weights_(particles_.n_particles()) {
+    double m_min = std::numeric_limits<double>::infinity();
+    for (const double m : particles_.m_p) m_min = std::min(m_min, m);
+    mass_threshold_ = relative_mass_threshold * (particles_.n_particles() ? m_min : 1.0);
+  }
+
+  /// Advance by dt (s): steps 1–9 with the weights of x_p^k.
+  void step(double dt) {
+    compute_weights(basis_, particles_, weights_);
+    schedule_.build(weights_);
+    particles_to_grid(particles_, weights_, schedule_, gravity_, grid_);   // steps 1–2
+    update_grid(dt, mass_threshold_, walls_, grid_);                      // steps 3–4
+    advance_clock(dt);
+    grid_to_particles(grid_, weights_, dt, gate_, time_, particles_);     // step 5
+    remap_velocity(particles_, weights_, schedule_, mass_threshold_, walls_, grid_);  // step 6
+    update_stress(grid_, weights_, dt, fluid_, particles_);               // steps 7–9
+    ++n_steps_;
+    check();
+  }
+
+  double time() const { return time_; }
+  std::int64_t n_steps() const { return n_steps_; }
+  const Particles<Dim>& particles() const { return particles_; }
+  Particles<Dim>& particles() { return particles_; }
+  const Grid<Dim>& grid() const { return grid_; }
+  const Fluid& fluid() const { return fluid_; }
+  const Gate& gate() const { return gate_; }
+  const TensorBasis<Dim, Order>& basis() const { return basis_; }
+  double mass_threshold() const { return mass_threshold_; }
+  /// Set after a step whose state is not sane; the state is kept as it is.
+  const StepFailure& failure() const { return failure_; }
+
+ private:
+  // Compensated sum so that t = k·Δt stays exact enough to hit output times.
+  void advance_clock(double dt) {
+    const double y = dt - clock_error_;
+    const double t = time_ + y;
+    clock_error_ = (t - time_) - y;
+    time_ = t;
+  }
+
+  // After-step sanity: finite state, particles inside the box, density in
+  // range. The first offending particle (lowest index) is reported.
+  void check() {
+    const auto n = static_cast<std::ptrdiff_t>(particles_.n_particles());
+    const Vec<Dim> size = grid_.size();
+    std::ptrdiff_t bad_finite = n, bad_box = n, bad_density = n;
+#pragma omp parallel for schedule(static) reduction(min : bad_finite, bad_box, bad_density)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto p = static_cast<std::size_t>(i);
+      const Vec<Dim>& x = particles_.x_p[p];
+      const double rho = particles_.rho_p[p];
+      if (!x.allFinite() || !particles_.v_p[p].allFinite() || !std::isfinite(rho) || !particles_.sigma_p[p].allFinite())
+        bad_finite = std::min(bad_finite, i);
+      else if ((x.array() < 0.0).any() || (x.array() > size.array()).any())
+        bad_box = std::min(bad_box, i);
+      else if (rho < checks_.min_density || rho > checks_.max_density)
+        bad_density = std::min(bad_density, i);
+    }
+    if (bad_finite < n) failure_ = {true, "non-finite state", static_cast<std::size_t>(bad_finite)};
+    else if (bad_box < n) failure_ = {true, "particle left the box", static_cast<std::size_t>(bad_box)};
+    else if (bad_density < n) failure_ = {true, "density out of range", static_cast<std::size_t>(bad_density)};
+  }
+
+  Grid<Dim> grid_;
+  Particles<Dim> particles_;
+  Fluid fluid_;
+  Vec<Dim> gravity_;
+  Gate gate_;
+  StepChecks checks_;
+  TensorBasis<Dim, Order> basis_;
+  SlipWalls<Dim> walls_;
+  StripSchedule schedule_;
+  std::vector<ParticleWeights<Dim, Order>> weights_;
+  double mass_threshold_ = 0.0;
+  double time_ = 0.0;
+  double clock_error_ = 0.0;
+  std::int64_t n_steps_ = 0;
+  StepFailure failure_;
+};
+
+}  // namespace wcbsmpm

@@ -1,0 +1,137 @@
+// Particle–grid transfers of one WC-BSMPM step, one kernel each (paper eqs. 5–14).
+#pragma once
+
+#include "wcbsmpm/boundary.hpp"
+#include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/particles.hpp"
+#include "wcbsmpm/strip_schedule.hpp"
+#include "wcbsmpm/weights.hpp"
+
+#include <vector>
+
+namespace wcbsmpm {
+
+/// S_Ip and ∇S_Ip of every particle at its position x_p^k.
+template <int Dim, int Order>
+void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>& particles,
+                     std::vector<ParticleWeights<Dim, Order>>& weights) {
+  const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t p = 0; p < n; ++p) basis.compute(particles.x_p[static_cast<std::size_t>(p)], weights[static_cast<std::size_t>(p)]);
+}
+
+/// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6), internal force
+/// −Σ ∇S_Ip·σ_p V_p (eq. 7) and gravity Σ S_Ip m_p b (eq. 8) on the DOFs.
+template <int Dim, int Order>
+void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                       const StripSchedule& schedule, const Vec<Dim>& gravity, Grid<Dim>& grid) {
+  grid.clear();
+  schedule.for_each_particle([&](std::size_t p) {
+    const double m_p = particles.m_p[p];
+    const Vec<Dim> mv_p = m_p * particles.v_p[p];
+    const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
+    const Vec<Dim> mb_p = m_p * gravity;
+    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>& grad_S_Ip) {
+      grid.m_I[I] += S_Ip * m_p;
+      grid.mv_I[I] += S_Ip * mv_p;
+      grid.f_I[I] += S_Ip * mb_p - sigmaV_p * grad_S_Ip;
+    });
+  });
+}
+
+/// Step 3–4: v_I = mv_I/m_I, a_I = f_I/m_I (eq. 9), v_I^{k+1} = v_I + a_I Δt
+/// (eq. 10), then the slip walls on a_I and v_I^{k+1}. DOFs lighter than
+/// mass_threshold (kg) are empty: zero velocity and acceleration.
+template <int Dim>
+void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
+  const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    const double m_I = grid.m_I[I];
+    if (m_I > mass_threshold) {
+      grid.a_I[I] = grid.f_I[I] / m_I;
+      grid.v_I[I] = grid.mv_I[I] / m_I + dt * grid.a_I[I];
+    } else {
+      grid.a_I[I].setZero();
+      grid.v_I[I].setZero();
+    }
+  }
+  walls.apply(grid.a_I);
+  walls.apply(grid.v_I);
+}
+
+/// Step 5 (eqs. 11–12, FLIP): v_p += Δt Σ S_Ip a_I, x_p += Δt Σ S_Ip v_I^{k+1},
+/// then the gate contact at the new time t_new.
+template <int Dim, int Order>
+void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
+                       const Gate& gate, double t_new, Particles<Dim>& particles) {
+  const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto p = static_cast<std::size_t>(i);
+    Vec<Dim> a_p = Vec<Dim>::Zero(), v_p = Vec<Dim>::Zero();
+    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) {
+      a_p += S_Ip * grid.a_I[I];
+      v_p += S_Ip * grid.v_I[I];
+    });
+    const double x_old = particles.x_p[p][0];
+    particles.v_p[p] += dt * a_p;
+    particles.x_p[p] += dt * v_p;
+    gate.enforce(x_old, particles.x_p[p], particles.v_p[p], t_new);
+  }
+}
+
+/// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
+/// weights of x_p^k, then the slip walls on v̄_I.
+template <int Dim, int Order>
+void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                    const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
+                    Grid<Dim>& grid) {
+  schedule.for_each_particle([&](std::size_t p) {
+    const Vec<Dim> mv_p = particles.m_p[p] * particles.v_p[p];
+    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) { grid.mv_bar_I[I] += S_Ip * mv_p; });
+  });
+  const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    const double m_I = grid.m_I[I];
+    if (m_I > mass_threshold)
+      grid.v_bar_I[I] = grid.mv_bar_I[I] / m_I;
+    else
+      grid.v_bar_I[I].setZero();
+  }
+  walls.apply(grid.v_bar_I);
+}
+
+/// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).
+template <int Dim, int Order>
+Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w) {
+  Mat<Dim> L = Mat<Dim>::Zero();
+  for_each_stencil_dof(grid, w, [&](DofIndex I, double, const Vec<Dim>& grad_S_Ip) { L.noalias() += grid.v_bar_I[I] * grad_S_Ip.transpose(); });
+  return L;
+}
+
+/// Steps 7–9: Δε_p = Δt/2 (L + Lᵀ) (eq. 14), ρ_p ← ρ_p/(1 + tr Δε_p),
+/// V_p = m_p/ρ_p, and the stress of the fluid model (eqs. 15–16) with
+/// ε̇ = Δε/Δt.
+template <int Dim, int Order, class Fluid>
+void update_stress(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
+                   const Fluid& fluid, Particles<Dim>& particles) {
+  const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto p = static_cast<std::size_t>(i);
+    const Mat<Dim> L = velocity_gradient(grid, weights[p]);
+    const Mat<Dim> strain_rate = 0.5 * (L + L.transpose());  // Δε_p / Δt
+    const double rho = particles.rho_p[p] / (1.0 + dt * strain_rate.trace());
+    particles.rho_p[p] = rho;
+    particles.V_p[p] = particles.m_p[p] / rho;
+    const double P = fluid.pressure(rho);
+    particles.pressure_p[p] = P;
+    particles.sigma_p[p] = fluid.template stress<Dim>(P, strain_rate);
+  }
+}
+
+}  // namespace wcbsmpm

@@ -1,0 +1,67 @@
+// Grid<Dim> and SlipWalls<Dim>: construction of the DOF space and its wall DOFs.
+#include "wcbsmpm/boundary.hpp"
+#include "wcbsmpm/grid.hpp"
+
+#include <algorithm>
+
+namespace wcbsmpm {
+namespace {
+
+template <int Dim, std::size_t... A>
+std::array<KnotVector, Dim> make_knots(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int order,
+                                       std::index_sequence<A...>) {
+  return {KnotVector::open_uniform(size[A], n_cells[A], order)...};
+}
+
+}  // namespace
+
+template <int Dim>
+Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int order)
+    : size_(size),
+      n_cells_(n_cells),
+      knots_(make_knots<Dim>(size, n_cells, order, std::make_index_sequence<Dim>{})),
+      order_(order) {
+  std::size_t n = 1;
+  for (int a = 0; a < Dim; ++a) {
+    const auto i = static_cast<std::size_t>(a);
+    spacing_[a] = size_[a] / n_cells_[i];
+    n_dofs_[i] = n_cells_[i] + order;
+    stride_[i] = n;
+    n *= static_cast<std::size_t>(n_dofs_[i]);
+  }
+  m_I.assign(n, 0.0);
+  mv_I.assign(n, Vec<Dim>::Zero());
+  f_I.assign(n, Vec<Dim>::Zero());
+  v_I.assign(n, Vec<Dim>::Zero());
+  a_I.assign(n, Vec<Dim>::Zero());
+  mv_bar_I.assign(n, Vec<Dim>::Zero());
+  v_bar_I.assign(n, Vec<Dim>::Zero());
+}
+
+template <int Dim>
+void Grid<Dim>::clear() {
+  std::fill(m_I.begin(), m_I.end(), 0.0);
+  std::fill(mv_I.begin(), mv_I.end(), Vec<Dim>::Zero());
+  std::fill(f_I.begin(), f_I.end(), Vec<Dim>::Zero());
+  std::fill(mv_bar_I.begin(), mv_bar_I.end(), Vec<Dim>::Zero());
+}
+
+template <int Dim>
+SlipWalls<Dim>::SlipWalls(const Grid<Dim>& grid) {
+  for (DofIndex I = 0; I < grid.n_dofs(); ++I) {
+    DofIndex rest = I;
+    for (int a = 0; a < Dim; ++a) {
+      const auto n = static_cast<DofIndex>(grid.n_dofs(a));
+      const DofIndex i = rest % n;
+      rest /= n;
+      if (i == 0 || i == n - 1) wall_dofs_[static_cast<std::size_t>(a)].push_back(I);
+    }
+  }
+}
+
+template class Grid<2>;
+template class Grid<3>;
+template class SlipWalls<2>;
+template class SlipWalls<3>;
+
+}  // namespace wcbsmpm

@@ -1,0 +1,243 @@
+// run_case(): the time loop around the Stepper — probes, snapshots, manifest, progress, failures.
+#include "wcbsmpm/runner.hpp"
+
+#include "wcbsmpm/log.hpp"
+#include "wcbsmpm/output.hpp"
+#include "wcbsmpm/probes.hpp"
+#include "wcbsmpm/setup.hpp"
+#include "wcbsmpm/stepper.hpp"
+#include "wcbsmpm/version.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <ctime>
+
+namespace wcbsmpm {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// Everything run_case() writes into the manifest, filled in as the run goes.
+nlohmann::json manifest_base(const CaseConfig& config, const RunOptions& options) {
+  nlohmann::json m;
+  m["solver"] = {{"name", "wcbsmpm"}, {"version", WCBSMPM_VERSION}, {"git_hash", WCBSMPM_GIT_HASH}};
+  m["build"] = {{"compiler", WCBSMPM_COMPILER}, {"build_type", WCBSMPM_BUILD_TYPE}, {"flags", WCBSMPM_CXX_FLAGS},
+                {"openmp", WCBSMPM_OPENMP != 0}};
+  m["command_line"] = options.command_line;
+  m["case_file"] = config.source;
+  m["case"] = nlohmann::json::parse(config.resolved_json);
+  m["threads"] = options.threads;
+  m["started_utc"] = utc_now();
+  return m;
+}
+
+template <int Dim, int Order>
+RunSummary run(const CaseConfig& config, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const WeaklyCompressibleFluid fluid = make_fluid(config);
+  Grid<Dim> grid = make_grid<Dim>(config);
+  Particles<Dim> particles = make_particles<Dim>(config, grid, fluid.eos);
+  if (particles.n_particles() == 0) throw CaseError(config.source + ": the blocks hold no particle");
+  const Vec<Dim> spacing = grid.spacing();
+  const double h_min = spacing.minCoeff();
+  const StepChecks checks{config.min_density_ratio * config.rho0_kg_per_m3, config.max_density_ratio * config.rho0_kg_per_m3};
+  Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
+                              make_gate(config), config.relative_mass_threshold, checks);
+  const auto& state = stepper.particles();
+
+  // Output folder and files: nothing is created before the case is valid.
+  const fs::path out = options.out_dir;
+  fs::create_directories(out / "snapshots");
+  for (const char* stale : {"probes.csv", "probes.partial.csv", "particles.pvd", "manifest.json"}) fs::remove(out / stale);
+
+  const double g = std::abs(config.gravity_m_per_s2[1]);
+  const double h0 = config.reference_height_m;
+  const double time_scale = std::sqrt(g / h0);  // T* = t √(g/h0), eq. 18
+  nlohmann::json manifest = manifest_base(config, options);
+  manifest["status"] = "running";
+  manifest["grid"] = {{"cells", config.n_cells()}, {"spacing_m", std::vector<double>(spacing.data(), spacing.data() + Dim)},
+                      {"nominal_cell_m", config.cell_size_m}, {"dofs", stepper.grid().n_dofs()}};
+  manifest["n_particles"] = state.n_particles();
+  write_file_atomically(out / "manifest.json", manifest.dump(2) + "\n");
+
+  std::vector<std::string> columns = {"t", "T_star", "L_star"};
+  for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
+  for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
+  ProbeFile probes(out,
+                   {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
+                    fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 with h0 = {} m, g = {} m/s^2", h0, g),
+                    "units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s",
+                    fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x",
+                                config.front_gap_cells, 0.5 * spacing[0])},
+                   columns);
+  std::vector<double> scratch;
+  long long last_sampled_step = -1;
+  double dt = config.time_step_s.value_or(0.0);
+  auto sample = [&] {
+    const double t = stepper.time();
+    const double front = surge_front(state, config.front_gap_cells * spacing[0], scratch);
+    std::vector<double> row = {t, t * time_scale, front / h0};
+    for (const auto& gauge : config.gauges) row.push_back(water_level(state, gauge.x_m, 0.5 * spacing[0]) / h0);
+    const Totals tot = totals(state);
+    for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
+    probes.row(row);
+    last_sampled_step = stepper.n_steps();
+  };
+
+  SnapshotIndex index;
+  std::size_t next_listed_snapshot = 0;
+  long long next_periodic_snapshot = 0;
+  auto snapshot = [&] {
+    const std::string name = fmt::format("snapshots/particles_{:09d}.vtu", stepper.n_steps());
+    write_snapshot_vtu(out / name, state, stepper.time());
+    if (config.snapshot_csv)
+      write_snapshot_csv(out / fmt::format("snapshots/particles_{:09d}.csv", stepper.n_steps()), state, stepper.time());
+    index.add(stepper.time(), name);
+  };
+  // Snapshot when t reaches a listed time or the next multiple of vtu_dt
+  // (within half a step, so that t = k Δt hits its time exactly once).
+  auto snapshot_due = [&](double half_step) {
+    bool due = false;
+    while (next_listed_snapshot < config.snapshot_times_s.size() &&
+           stepper.time() >= config.snapshot_times_s[next_listed_snapshot] - half_step) {
+      due = true;
+      ++next_listed_snapshot;
+    }
+    if (config.snapshot_interval_s > 0.0 &&
+        stepper.time() >= next_periodic_snapshot * config.snapshot_interval_s - half_step) {
+      due = true;
+      while (stepper.time() >= next_periodic_snapshot * config.snapshot_interval_s - half_step) ++next_periodic_snapshot;
+    }
+    return due;
+  };
+
+  auto finish = [&](const std::string& status, const std::string& reason) {
+    if (index.size()) index.write(out / "particles.pvd");
+    manifest["status"] = status;
+    if (!reason.empty()) manifest["failure"] = reason;
+    manifest["finished_utc"] = utc_now();
+    write_file_atomically(out / "manifest.json", manifest.dump(2) + "\n");
+  };
+
+  stop_requested = false;
+  using clock = std::chrono::steady_clock;
+  const auto wall_start = clock::now();
+  double step_seconds = 0.0, max_cfl_seen = 0.0;
+  long long next_sample = 1;
+  auto last_progress = wall_start;
+  const double c0 = config.sound_speed_m_per_s;
+  if (config.cfl) dt = *config.cfl * h_min / (c0 + totals(state).max_speed);
+  sample();
+  if (snapshot_due(0.5 * dt)) snapshot();
+
+  while (stepper.time() < config.end_time_s - 0.5 * dt) {
+    const double max_speed = (config.cfl || stepper.n_steps() % 100 == 0) ? totals(state).max_speed : -1.0;
+    if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + max_speed), config.end_time_s - stepper.time());
+    if (max_speed >= 0.0) max_cfl_seen = std::max(max_cfl_seen, dt * (c0 + max_speed) / h_min);
+
+    const auto t0 = clock::now();
+    stepper.step(dt);
+    step_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+
+    if (stepper.failure().failed || stop_requested) {
+      const bool interrupted = !stepper.failure().failed;
+      std::string reason;
+      if (interrupted) {
+        reason = fmt::format("interrupted at step {}, t = {:.9g} s", stepper.n_steps(), stepper.time());
+      } else {
+        const std::size_t p = stepper.failure().particle;
+        const auto& x = state.x_p[p];
+        const auto& v = state.v_p[p];
+        reason = fmt::format("{} at step {}, t = {:.9g} s: particle {} at x = ({}), v = ({}), rho = {:.9g}, p = {:.9g}",
+                             stepper.failure().what, stepper.n_steps(), stepper.time(), p,
+                             fmt::join(x.data(), x.data() + Dim, ", "), fmt::join(v.data(), v.data() + Dim, ", "),
+                             state.rho_p[p], state.pressure_p[p]);
+        write_snapshot_vtu(out / "snapshots/failure.vtu", state, stepper.time());
+      }
+      sample();
+      probes.abandon();
+      manifest["n_steps"] = stepper.n_steps();
+      finish(interrupted ? "interrupted" : "failed", reason);
+      throw RunFailure(reason, interrupted);
+    }
+
+    if (stepper.time() >= next_sample * config.output_interval_s - 0.5 * dt) {
+      sample();
+      while (stepper.time() >= next_sample * config.output_interval_s - 0.5 * dt) ++next_sample;
+    }
+    if (snapshot_due(0.5 * dt)) snapshot();
+
+    if (!options.quiet && (stepper.n_steps() & 255) == 0) {
+      const auto now = clock::now();
+      if (now - last_progress > std::chrono::seconds(2)) {
+        last_progress = now;
+        const double ms = 1e3 * step_seconds / stepper.n_steps();
+        const double elapsed = std::chrono::duration<double>(now - wall_start).count();
+        const double eta = elapsed * (config.end_time_s - stepper.time()) / stepper.time();
+        log::progress(fmt::format("step {} t = {:.4f} s T* = {:.3f} ({:.0f}%) {:.4f} ms/step ETA {:.0f} s", stepper.n_steps(),
+                                  stepper.time(), stepper.time() * time_scale, 100.0 * stepper.time() / config.end_time_s, ms, eta));
+      }
+    }
+  }
+  if (last_sampled_step != stepper.n_steps()) sample();  // the final state
+  probes.complete();
+  log::end_progress();
+
+  RunSummary summary;
+  summary.n_steps = stepper.n_steps();
+  summary.end_time_s = stepper.time();
+  summary.ms_per_step = 1e3 * step_seconds / std::max<long long>(1, stepper.n_steps());
+  summary.wall_time_s = std::chrono::duration<double>(clock::now() - wall_start).count();
+  summary.n_particles = state.n_particles();
+  manifest["n_steps"] = summary.n_steps;
+  manifest["end_time_s"] = summary.end_time_s;
+  manifest["time_step_s"] = config.time_step_s ? nlohmann::json(*config.time_step_s) : nlohmann::json("cfl");
+  manifest["max_cfl_observed"] = max_cfl_seen;
+  manifest["wall_time_s"] = summary.wall_time_s;
+  manifest["step_time_s"] = step_seconds;
+  manifest["ms_per_step"] = summary.ms_per_step;
+  manifest["snapshots"] = index.size();
+  finish("completed", "");
+  return summary;
+}
+
+template <int Dim>
+RunSummary run_order(const CaseConfig& config, const RunOptions& options) {
+  switch (config.order) {
+    case 1: return run<Dim, 1>(config, options);
+    case 2: return run<Dim, 2>(config, options);
+    case 3: return run<Dim, 3>(config, options);
+    case 4: return run<Dim, 4>(config, options);
+    case 5: return run<Dim, 5>(config, options);
+    default: throw CaseError(fmt::format("{}: key 'basis.order': value {}: expected 1 to 5", config.source, config.order));
+  }
+}
+
+}  // namespace
+
+void request_stop() { stop_requested = true; }
+
+RunSummary run_case(const CaseConfig& config, const RunOptions& options) {
+#ifdef _OPENMP
+  omp_set_num_threads(options.threads);
+#endif
+  log::set_quiet(options.quiet);
+  return config.dim == 2 ? run_order<2>(config, options) : run_order<3>(config, options);
+}
+
+}  // namespace wcbsmpm

@@ -1,0 +1,43 @@
+# The layered verification suite. ctest labels: unit, transfer, hydrostatic,
+# convergence, validation (the dam break), report, smoke (solver end-to-end).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Support code shared by the tests: reference-table reading, tolerances, oracles.
+add_library(wcbsmpm_verification_support STATIC support/reference_table.cpp)
+target_include_directories(wcbsmpm_verification_support PUBLIC support)
+target_link_libraries(wcbsmpm_verification_support PUBLIC wcbsmpm_solver Threads::Threads PRIVATE wcbsmpm_warnings)
+# fast-cpp-csv-parser's error class copies file names with strncpy; its truncation warning is not ours.
+target_compile_options(wcbsmpm_verification_support PRIVATE -Wno-stringop-truncation)
+
+set(WCBSMPM_RUNS_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(WCBSMPM_CASES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+# wcbsmpm_case_run(NAME CASE [SET k=v ...]): a CTest fixture that runs a case once
+# into runs/NAME; the tests that check it declare FIXTURES_REQUIRED NAME.
+function(wcbsmpm_case_run name case_file)
+  cmake_parse_arguments(ARG "" "LABELS;THREADS" "SET" ${ARGN})
+  if(NOT ARG_THREADS)
+    set(ARG_THREADS 1)
+  endif()
+  set(args)
+  foreach(s IN LISTS ARG_SET)
+    list(APPEND args --set ${s})
+  endforeach()
+  add_test(NAME run.${name}
+    COMMAND wcbsmpm run ${WCBSMPM_CASES_DIR}/${case_file} --out ${WCBSMPM_RUNS_DIR}/${name} --quiet --threads ${ARG_THREADS} ${args})
+  set_tests_properties(run.${name} PROPERTIES FIXTURES_SETUP ${name} LABELS "${ARG_LABELS}" PROCESSORS ${ARG_THREADS})
+endfunction()
+
+# A gtest executable whose tests get a label; fixtures are attached by the caller.
+function(wcbsmpm_gtest target label)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE wcbsmpm_verification_support GTest::gtest_main wcbsmpm_warnings)
+  target_compile_definitions(${target} PRIVATE
+    WCBSMPM_RUNS_DIR="${WCBSMPM_RUNS_DIR}"
+    WCBSMPM_CASES_DIR="${WCBSMPM_CASES_DIR}"
+    WCBSMPM_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_data"
+    WCBSMPM_CLI="$<TARGET_FILE:wcbsmpm>")
+endfunction()
+
+add_subdirectory(smoke)
