@@ -41,3 +41,8 @@ function(wcbsmpm_gtest target label)
 endfunction()
 
 add_subdirectory(smoke)
+add_subdirectory(unit)
+add_subdirectory(transfer)
+add_subdirectory(hydrostatic)
+add_subdirectory(validation)
+add_subdirectory(convergence)

@@ -1,0 +1,1 @@
+# label: convergence (see verification/README.md)

@@ -1,0 +1,1 @@
+# label: hydrostatic (see verification/README.md)

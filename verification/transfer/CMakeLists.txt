@@ -1,0 +1,1 @@
+# label: transfer (see verification/README.md)

@@ -1,0 +1,1 @@
+# label: unit (see verification/README.md)

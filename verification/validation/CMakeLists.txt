@@ -1,0 +1,1 @@
+# label: validation (see verification/README.md)
