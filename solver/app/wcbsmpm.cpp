@@ -73,8 +73,16 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : exit_bad_input;
+    // One line, like every other bad input.
+    std::fprintf(stderr, "error: %s (see 'wcbsmpm --help')\n", e.what());
+    return exit_bad_input;
   }
 
   if (*keys) {

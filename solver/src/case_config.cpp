@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -61,15 +62,19 @@ std::vector<int> CaseConfig::n_cells() const {
 
 namespace {
 
+// A value as the user wrote it (shortest round-trip numbers, one line).
 std::string show(const toml::node& node) {
-  std::ostringstream os;
-  if (const auto* s = node.as_string())
-    os << '"' << s->get() << '"';
-  else
-    node.visit([&](const auto& n) { os << n; });
-  std::string text = os.str();
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
+  if (const auto* f = node.as_floating_point()) return fmt::format("{}", f->get());
+  if (const auto* i = node.as_integer()) return fmt::format("{}", i->get());
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* s = node.as_string()) return fmt::format("\"{}\"", s->get());
+  if (const auto* a = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) text += (i ? ", " : "") + show(*a->get(i));
+    return text + "]";
+  }
+  if (node.is_table()) return "a table";
+  return "a date/time";
 }
 
 // Reads typed values from the case table, records the defaults it used in
@@ -477,6 +482,9 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
 }
 
 CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw CaseError(fmt::format("{}: cannot read the case file: not a regular file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError(fmt::format("{}: cannot open the case file for reading", path));
   std::ostringstream text;

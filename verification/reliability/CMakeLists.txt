@@ -1,0 +1,9 @@
+# label reliability: bad input never crashes, the key reference is current, the step loop does not allocate.
+wcbsmpm_gtest(bad_input_test reliability bad_input_test.cpp)
+target_compile_definitions(bad_input_test PRIVATE
+  WCBSMPM_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../bad_inputs"
+  WCBSMPM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+gtest_discover_tests(bad_input_test PROPERTIES LABELS reliability)
+
+wcbsmpm_gtest(step_allocation_test reliability step_allocation_test.cpp)
+gtest_discover_tests(step_allocation_test PROPERTIES LABELS reliability)
