@@ -18,6 +18,7 @@ add_custom_target(wcbsmpm_version
 add_library(wcbsmpm_solver
   src/bspline_basis.cpp
   src/case_config.cpp
+  src/checkpoint.cpp
   src/grid.cpp
   src/log.cpp
   src/output.cpp

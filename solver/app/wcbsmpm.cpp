@@ -1,5 +1,6 @@
 // The wcbsmpm command line: run a case, list the case keys. No physics here.
 #include "wcbsmpm/case_config.hpp"
+#include "wcbsmpm/checkpoint.hpp"
 #include "wcbsmpm/log.hpp"
 #include "wcbsmpm/runner.hpp"
 #include "wcbsmpm/version.hpp"
@@ -58,7 +59,11 @@ int main(int argc, char** argv) {
                                      "While running, probes.csv is probes.csv.part; a failed run leaves probes.partial.csv.\n"
                                      "Example: wcbsmpm run verification/cases/dambreak_lobovsky_h300.toml --out out \\\n"
                                      "           --set basis.order=3 --set domain.cell=0.01");
-  run->add_option("CASE", case_path, "case file (TOML); see 'wcbsmpm keys' for every key")->required();
+  std::string restart;
+  run->add_option("CASE", case_path, "case file (TOML); see 'wcbsmpm keys' for every key");
+  run->add_option("--restart", restart,
+                  "continue an interrupted run from its checkpoint.bin (no CASE, no --set: the checkpoint holds the\n"
+                  "resolved case); the continued probes.csv is bit-identical to an uninterrupted run's");
   run->add_option("--out", out_dir, "output folder (created if needed; existing results in it are replaced)")->required();
   run->add_option("--set", overrides,
                   "override a case value, PATH=VALUE, repeatable. PATH: dotted TOML keys, [i] for array-of-table\n"
@@ -93,10 +98,25 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   try {
-    const wcbsmpm::CaseConfig config = wcbsmpm::load_case(case_path, overrides);
+    if (restart.empty() == case_path.empty())
+      throw wcbsmpm::CaseError("give either a CASE file or --restart CHECKPOINT (see 'wcbsmpm run --help')");
+    if (!restart.empty() && !overrides.empty())
+      throw wcbsmpm::CaseError("--set cannot change a restarted run: the checkpoint holds its case");
+    wcbsmpm::CaseConfig config;
+    if (restart.empty()) {
+      config = wcbsmpm::load_case(case_path, overrides);
+    } else {
+      wcbsmpm::RunProgress progress;
+      try {
+        progress = wcbsmpm::read_checkpoint_progress(restart);
+      } catch (const std::runtime_error& e) {
+        throw wcbsmpm::CaseError(e.what());
+      }
+      config = wcbsmpm::parse_case(progress.case_toml, progress.case_source);
+    }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const auto summary = wcbsmpm::run_case(config, {out_dir, threads, quiet, command_line});
+    const auto summary = wcbsmpm::run_case(config, {out_dir, threads, quiet, command_line, restart});
     wcbsmpm::log::info(fmt::format("done: {} steps to t = {:.6g} s, {} particles, {:.4f} ms/step, {:.1f} s wall; outputs in {}",
                                    summary.n_steps, summary.end_time_s, summary.n_particles, summary.ms_per_step,
                                    summary.wall_time_s, out_dir));

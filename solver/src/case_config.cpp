@@ -31,6 +31,8 @@ const std::vector<KeySpec>& case_keys() {
       {"block[].ppc", "integer", "-", "2", "1 … 16", "particles per cell per axis"},
       {"block[].velocity", "array of floats", "m/s", "zero", "dim entries", "initial velocity of the block"},
       {"block[].density", "string", "-", "\"uniform\"", "\"uniform\" or \"hydrostatic\"", "initial density: ρ0, or the Tait density of P = ρ0 |g| (y_top − y)"},
+      {"block[].placement", "string", "-", "\"uniform\"", "\"uniform\" or \"gauss\"",
+       "particles per cell: centres of equal sub-boxes (the paper), or the ppc Gauss-Legendre points per axis of each cell (exact initial quadrature of the DOF gradients near walls; the q = 3 fix, verification/README.md)"},
       {"initial_velocity.sine_amplitude", "float", "m/s", "0", "any", "adds u_a = A sin(π x_a / L_a) on axis a (standing-wave tests)"},
       {"initial_velocity.sine_axis", "integer", "-", "0", "0 … dim−1", "axis a of the sine velocity"},
       {"gate.x", "float", "m", "required in [gate]", "inside (0, Lx)", "position of the vertical gate plate; no [gate] table means no gate"},
@@ -362,6 +364,9 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
     const std::string density = r.string(t, prefix, "density", std::string("uniform"));
     if (density != "uniform" && density != "hydrostatic") r.fail(prefix + "density", *t.get("density"), "\"uniform\" or \"hydrostatic\"");
     block.hydrostatic_density = density == "hydrostatic";
+    const std::string placement = r.string(t, prefix, "placement", std::string("uniform"));
+    if (placement != "uniform" && placement != "gauss") r.fail(prefix + "placement", *t.get("placement"), "\"uniform\" or \"gauss\"");
+    block.placement = placement == "gauss" ? ParticlePlacement::gauss_legendre : ParticlePlacement::uniform;
     double count = 1.0;
     for (int a = 0; a < dim; ++a) {
       const auto i = static_cast<std::size_t>(a);

@@ -24,15 +24,29 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::vector<std::string>& comments,
                      const std::vector<std::string>& columns)
     : directory_(directory), n_columns_(columns.size()) {
-  const auto path = directory_ / "probes.csv.part";
-  file_ = std::fopen(path.string().c_str(), "wb");
-  if (!file_) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
   std::string head;
   for (const auto& c : comments) head += fmt::format("# {}\n", c);
   for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
   head += '\n';
-  std::fputs(head.c_str(), file_);
+  open(head);
+}
+
+ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns)
+    : directory_(directory), n_columns_(n_columns) {
+  open(content);
+}
+
+void ProbeFile::open(const std::string& content) {
+  const auto path = directory_ / "probes.csv.part";
+  file_ = std::fopen(path.string().c_str(), "wb");
+  if (!file_) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+  std::fputs(content.c_str(), file_);
   std::fflush(file_);
+}
+
+std::string ProbeFile::content() const {
+  std::ifstream in(directory_ / "probes.csv.part", std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 ProbeFile::~ProbeFile() { close(); }

@@ -1,6 +1,7 @@
 // run_case(): the time loop around the Stepper — probes, snapshots, manifest, progress, failures.
 #include "wcbsmpm/runner.hpp"
 
+#include "wcbsmpm/checkpoint.hpp"
 #include "wcbsmpm/log.hpp"
 #include "wcbsmpm/output.hpp"
 #include "wcbsmpm/probes.hpp"
@@ -51,7 +52,11 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   namespace fs = std::filesystem;
   const WeaklyCompressibleFluid fluid = make_fluid(config);
   Grid<Dim> grid = make_grid<Dim>(config);
-  Particles<Dim> particles = make_particles<Dim>(config, grid, fluid.eos);
+  const bool restarting = !options.restart_from.empty();
+  RunProgress progress;
+  if (restarting) progress = read_checkpoint_progress(options.restart_from);
+  Particles<Dim> particles =
+      restarting ? read_checkpoint_particles<Dim>(options.restart_from) : make_particles<Dim>(config, grid, fluid.eos);
   if (particles.n_particles() == 0) throw CaseError(config.source + ": the blocks hold no particle");
   const Vec<Dim> spacing = grid.spacing();
   const double h_min = spacing.minCoeff();
@@ -59,17 +64,20 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
                               make_gate(config), config.relative_mass_threshold, checks);
   const auto& state = stepper.particles();
+  if (restarting) stepper.restore_clock(progress.time, progress.clock_error, progress.n_steps);
 
   // Output folder and files: nothing is created before the case is valid.
   const fs::path out = options.out_dir;
   fs::create_directories(out / "snapshots");
   for (const char* stale : {"probes.csv", "probes.partial.csv", "particles.pvd", "manifest.json"}) fs::remove(out / stale);
+  if (!restarting) fs::remove(out / "checkpoint.bin");
 
   const double g = std::abs(config.gravity_m_per_s2[1]);
   const double h0 = config.reference_height_m;
   const double time_scale = std::sqrt(g / h0);  // T* = t √(g/h0), eq. 18
   nlohmann::json manifest = manifest_base(config, options);
   manifest["status"] = "running";
+  if (restarting) manifest["restarted_from"] = {{"checkpoint", options.restart_from.string()}, {"step", progress.n_steps}};
   manifest["grid"] = {{"cells", config.n_cells()}, {"spacing_m", std::vector<double>(spacing.data(), spacing.data() + Dim)},
                       {"nominal_cell_m", config.cell_size_m}, {"dofs", stepper.grid().n_dofs()}};
   manifest["n_particles"] = state.n_particles();
@@ -78,15 +86,14 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   std::vector<std::string> columns = {"t", "T_star", "L_star"};
   for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
   for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
-  ProbeFile probes(out,
-                   {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
+  const std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
                     fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 with h0 = {} m, g = {} m/s^2", h0, g),
                     "units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s",
                     fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x",
-                                config.front_gap_cells, 0.5 * spacing[0])},
-                   columns);
+                                config.front_gap_cells, 0.5 * spacing[0])};
+  ProbeFile probes = restarting ? ProbeFile(out, progress.probe_rows, columns.size()) : ProbeFile(out, probe_comments, columns);
   std::vector<double> scratch;
-  long long last_sampled_step = -1;
+  long long last_sampled_step = restarting ? progress.last_sampled_step : -1;
   double dt = config.time_step_s.value_or(0.0);
   auto sample = [&] {
     const double t = stepper.time();
@@ -100,8 +107,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   };
 
   SnapshotIndex index;
-  std::size_t next_listed_snapshot = 0;
-  long long next_periodic_snapshot = 0;
+  std::size_t next_listed_snapshot = restarting ? static_cast<std::size_t>(progress.next_listed_snapshot) : 0;
+  long long next_periodic_snapshot = restarting ? progress.next_periodic_snapshot : 0;
+  for (std::size_t i = 0; i < progress.snapshot_files.size(); ++i) index.add(progress.snapshot_times[i], progress.snapshot_files[i]);
   auto snapshot = [&] {
     const std::string name = fmt::format("snapshots/particles_{:09d}.vtu", stepper.n_steps());
     write_snapshot_vtu(out / name, state, stepper.time());
@@ -137,13 +145,16 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   stop_requested = false;
   using clock = std::chrono::steady_clock;
   const auto wall_start = clock::now();
-  double step_seconds = 0.0, max_cfl_seen = 0.0;
-  long long next_sample = 1;
+  double step_seconds = 0.0, max_cfl_seen = restarting ? progress.max_cfl_seen : 0.0;
+  long long next_sample = restarting ? progress.next_sample : 1;
   auto last_progress = wall_start;
   const double c0 = config.sound_speed_m_per_s;
   if (config.cfl) dt = *config.cfl * h_min / (c0 + totals(state).max_speed);
-  sample();
-  if (snapshot_due(0.5 * dt)) snapshot();
+  if (!restarting) {
+    sample();
+    if (snapshot_due(0.5 * dt)) snapshot();
+  }
+  const long long first_step = stepper.n_steps();
 
   while (stepper.time() < config.end_time_s - 0.5 * dt) {
     const double max_speed = (config.cfl || stepper.n_steps() % 100 == 0) ? totals(state).max_speed : -1.0;
@@ -158,7 +169,29 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       const bool interrupted = !stepper.failure().failed;
       std::string reason;
       if (interrupted) {
-        reason = fmt::format("interrupted at step {}, t = {:.9g} s", stepper.n_steps(), stepper.time());
+        // The state after a whole step: a restart from here continues exactly.
+        RunProgress now;
+        now.case_source = config.source;
+        now.case_toml = config.resolved_toml;
+        now.dim = Dim;
+        now.time = stepper.time();
+        now.clock_error = stepper.clock_error();
+        now.n_steps = stepper.n_steps();
+        now.next_sample = next_sample;
+        now.last_sampled_step = last_sampled_step;
+        now.next_listed_snapshot = static_cast<std::int64_t>(next_listed_snapshot);
+        now.next_periodic_snapshot = next_periodic_snapshot;
+        now.max_cfl_seen = max_cfl_seen;
+        now.probe_rows = probes.content();
+        for (const auto& [t, file] : index.entries()) {
+          now.snapshot_times.push_back(t);
+          now.snapshot_files.push_back(file);
+        }
+        write_checkpoint(out / "checkpoint.bin", now, state);
+        manifest["checkpoint"] = (out / "checkpoint.bin").string();
+        reason = fmt::format("interrupted at step {}, t = {:.9g} s; checkpoint {} (continue with 'wcbsmpm run --restart {}')",
+                             stepper.n_steps(), stepper.time(), (out / "checkpoint.bin").string(),
+                             (out / "checkpoint.bin").string());
       } else {
         const std::size_t p = stepper.failure().particle;
         const auto& x = state.x_p[p];
@@ -169,7 +202,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
                              state.rho_p[p], state.pressure_p[p]);
         write_snapshot_vtu(out / "snapshots/failure.vtu", state, stepper.time());
       }
-      sample();
+      if (!interrupted) sample();  // the failed state, for inspection
       probes.abandon();
       manifest["n_steps"] = stepper.n_steps();
       finish(interrupted ? "interrupted" : "failed", reason);
@@ -186,9 +219,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       const auto now = clock::now();
       if (now - last_progress > std::chrono::seconds(2)) {
         last_progress = now;
-        const double ms = 1e3 * step_seconds / stepper.n_steps();
+        const double ms = 1e3 * step_seconds / static_cast<double>(stepper.n_steps() - first_step);
         const double elapsed = std::chrono::duration<double>(now - wall_start).count();
-        const double eta = elapsed * (config.end_time_s - stepper.time()) / stepper.time();
+        const double eta = elapsed * (config.end_time_s - stepper.time()) / (stepper.time() - progress.time);
         log::progress(fmt::format("step {} t = {:.4f} s T* = {:.3f} ({:.0f}%) {:.4f} ms/step ETA {:.0f} s", stepper.n_steps(),
                                   stepper.time(), stepper.time() * time_scale, 100.0 * stepper.time() / config.end_time_s, ms, eta));
       }
@@ -201,7 +234,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   RunSummary summary;
   summary.n_steps = stepper.n_steps();
   summary.end_time_s = stepper.time();
-  summary.ms_per_step = 1e3 * step_seconds / std::max<long long>(1, stepper.n_steps());
+  summary.ms_per_step = 1e3 * step_seconds / static_cast<double>(std::max<long long>(1, stepper.n_steps() - first_step));
   summary.wall_time_s = std::chrono::duration<double>(clock::now() - wall_start).count();
   summary.n_particles = state.n_particles();
   manifest["n_steps"] = summary.n_steps;

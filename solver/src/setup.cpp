@@ -1,7 +1,9 @@
 // Construction of grid, particles, fluid and gate from a CaseConfig.
 #include "wcbsmpm/setup.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace wcbsmpm {
 
@@ -13,31 +15,104 @@ Grid<Dim> make_grid(const CaseConfig& config) {
   return Grid<Dim>(make_vector<Dim>(config.domain_size_m), n, config.order);
 }
 
+namespace {
+
+// One axis of a block's particle lattice: coordinates (m) and the lengths (m)
+// they stand for; the particle volumes are products of the lengths.
+struct AxisPoints {
+  std::vector<double> x;
+  std::vector<double> length;
+};
+
+// The paper's layout: n = max(1, round(extent/spacing·ppc)) points at the
+// centres of equal sub-intervals of [lo, hi].
+AxisPoints uniform_points(double lo, double hi, double spacing, int ppc) {
+  const double extent = hi - lo;
+  const int n = std::max(1, static_cast<int>(std::lround(extent / spacing * ppc)));
+  const double step = extent / n;
+  AxisPoints axis;
+  for (int i = 0; i < n; ++i) {
+    axis.x.push_back(lo + (static_cast<double>(i) + 0.5) * step);
+    axis.length.push_back(step);
+  }
+  return axis;
+}
+
+// Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] (Newton
+// iteration on the Legendre polynomial from the Chebyshev guess; converges to
+// round-off in a few steps for n ≤ 16).
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
+  nodes.assign(static_cast<std::size_t>(n), 0.0);
+  weights.assign(static_cast<std::size_t>(n), 0.0);
+  for (int k = 0; k < n; ++k) {
+    double z = std::cos(M_PI * (k + 0.75) / (n + 0.5)), dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;  // P_{j-1}, P_j from P_0, P_1 by Bonnet's recursion up to j = n
+      for (int j = 2; j <= n; ++j) {
+        const double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-16) break;
+    }
+    nodes[static_cast<std::size_t>(n - 1 - k)] = z;  // ascending order
+    weights[static_cast<std::size_t>(n - 1 - k)] = 2.0 / ((1.0 - z * z) * dp * dp);
+  }
+}
+
+// Gauss–Legendre layout: [lo, hi] cut at the grid lines k·spacing, ppc Gauss
+// points in every piece (pieces shorter than 1e-9 of a cell are rounding
+// slivers and are dropped).
+AxisPoints gauss_points(double lo, double hi, double spacing, int ppc) {
+  std::vector<double> nodes, weights;
+  gauss_legendre(ppc, nodes, weights);
+  std::vector<double> cuts = {lo};
+  for (long k = static_cast<long>(std::floor(lo / spacing)) + 1; k * spacing < hi; ++k)
+    if (k * spacing > lo) cuts.push_back(static_cast<double>(k) * spacing);
+  cuts.push_back(hi);
+  AxisPoints axis;
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    const double a = cuts[c], b = cuts[c + 1];
+    if (b - a < 1e-9 * spacing) continue;
+    for (int r = 0; r < ppc; ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      axis.x.push_back(0.5 * (a + b) + 0.5 * (b - a) * nodes[i]);
+      axis.length.push_back(0.5 * (b - a) * weights[i]);
+    }
+  }
+  return axis;
+}
+
+}  // namespace
+
 template <int Dim>
 Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, const TaitEquationOfState& eos) {
   Particles<Dim> particles;
   const double g = -config.gravity_m_per_s2[1];
   for (const auto& block : config.blocks) {
-    std::array<int, Dim> n{};
-    Vec<Dim> step;
-    double volume = 1.0;
+    std::array<AxisPoints, Dim> axes;
     std::size_t total = 1;
     for (int a = 0; a < Dim; ++a) {
       const auto i = static_cast<std::size_t>(a);
-      const double extent = block.max_m[i] - block.min_m[i];
-      n[i] = std::max(1, static_cast<int>(std::lround(extent / grid.spacing()[a] * block.particles_per_cell)));
-      step[a] = extent / n[i];
-      volume *= step[a];
-      total *= static_cast<std::size_t>(n[i]);
+      axes[i] = block.placement == ParticlePlacement::gauss_legendre
+                    ? gauss_points(block.min_m[i], block.max_m[i], grid.spacing()[a], block.particles_per_cell)
+                    : uniform_points(block.min_m[i], block.max_m[i], grid.spacing()[a], block.particles_per_cell);
+      total *= axes[i].x.size();
     }
     const Vec<Dim> v0 = make_vector<Dim>(block.velocity_m_per_s);
     for (std::size_t k = 0; k < total; ++k) {
       Vec<Dim> x;
+      double volume = 1.0;
       std::size_t rest = k;
       for (int a = 0; a < Dim; ++a) {
         const auto i = static_cast<std::size_t>(a);
-        x[a] = block.min_m[i] + (static_cast<double>(rest % static_cast<std::size_t>(n[i])) + 0.5) * step[a];
-        rest /= static_cast<std::size_t>(n[i]);
+        const std::size_t j = rest % axes[i].x.size();
+        x[a] = axes[i].x[j];
+        volume *= axes[i].length[j];
+        rest /= axes[i].x.size();
       }
       const double pressure = block.hydrostatic_density ? eos.rho0 * g * (block.max_m[1] - x[1]) : 0.0;
       const double density = block.hydrostatic_density ? eos.density(pressure) : eos.rho0;

@@ -7,3 +7,6 @@ gtest_discover_tests(bad_input_test PROPERTIES LABELS reliability)
 
 wcbsmpm_gtest(step_allocation_test reliability step_allocation_test.cpp)
 gtest_discover_tests(step_allocation_test PROPERTIES LABELS reliability)
+
+wcbsmpm_gtest(interrupt_restart_test reliability interrupt_restart_test.cpp)
+gtest_discover_tests(interrupt_restart_test PROPERTIES LABELS reliability)

@@ -15,6 +15,18 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Where a block's particles sit inside the background cells (the initial
+/// particle quadrature of the weak form, SPEC §7).
+enum class ParticlePlacement {
+  /// Centres of equal sub-boxes, ppc per cell per axis (the paper's layout).
+  uniform,
+  /// The ppc Gauss–Legendre points per axis of every piece of the block cut
+  /// by the grid lines, volumes from the Gauss weights: the initial particle
+  /// sums of ∇S_I, and of ∇S_I times a stress linear in x, are the exact
+  /// integrals for q ≤ 2·ppc − 1, near the walls too (the q = 3 fix of SPEC §7).
+  gauss_legendre,
+};
+
 /// A box of fluid particles, `particles_per_cell` per axis per cell.
 struct BlockConfig {
   std::vector<double> min_m;
@@ -22,6 +34,7 @@ struct BlockConfig {
   int particles_per_cell = 2;
   std::vector<double> velocity_m_per_s;  ///< initial velocity, zero by default
   bool hydrostatic_density = false;      ///< density from P = ρ0 |g| (y_top − y) instead of ρ0
+  ParticlePlacement placement = ParticlePlacement::uniform;  ///< block[].placement
 };
 
 /// A water-level gauge at x.

@@ -22,6 +22,8 @@ class ProbeFile {
  public:
   ProbeFile(const std::filesystem::path& directory, const std::vector<std::string>& comments,
             const std::vector<std::string>& columns);
+  /// Continue a file from its earlier content (header and rows), on restart.
+  ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns);
   ~ProbeFile();
   ProbeFile(const ProbeFile&) = delete;
   ProbeFile& operator=(const ProbeFile&) = delete;
@@ -29,10 +31,13 @@ class ProbeFile {
   /// One row; values in the order of the columns, printed with 17
   /// significant digits (round-trip exact).
   void row(const std::vector<double>& values);
+  /// Everything written so far (for a checkpoint).
+  std::string content() const;
   void complete();
   void abandon();
 
  private:
+  void open(const std::string& content);
   void close();
   std::filesystem::path directory_;
   std::FILE* file_ = nullptr;
@@ -54,11 +59,13 @@ class SnapshotIndex {
   void write(const std::filesystem::path& path) const;
   std::size_t size() const { return entries_.size(); }
 
- private:
   struct Entry {
     double time;
     std::string file;
   };
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
   std::vector<Entry> entries_;
 };
 

@@ -14,6 +14,7 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   std::string command_line;  ///< recorded in the manifest
+  std::filesystem::path restart_from;  ///< a checkpoint to continue from (empty: a new run)
 };
 
 struct RunSummary {

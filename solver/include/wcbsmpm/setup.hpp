@@ -13,9 +13,11 @@ namespace wcbsmpm {
 template <int Dim>
 Grid<Dim> make_grid(const CaseConfig& config);
 
-/// The fluid blocks as particles on a regular lattice: per axis
-/// n = max(1, round(extent/spacing · ppc)) particles at the centres of equal
-/// sub-boxes, so the particle volumes add up to the block volume exactly.
+/// The fluid blocks as particles on a lattice. block.placement uniform: per
+/// axis n = max(1, round(extent/spacing · ppc)) particles at the centres of
+/// equal sub-boxes; gauss_legendre: ppc Gauss–Legendre points per axis in
+/// every piece of the block between grid lines, volumes from the Gauss
+/// weights. Either way the particle volumes add up to the block volume.
 template <int Dim>
 Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, const TaitEquationOfState& eos);
 

@@ -69,6 +69,14 @@ class Stepper {
 
   double time() const { return time_; }
   std::int64_t n_steps() const { return n_steps_; }
+  /// The compensated clock's running error (for an exact checkpoint).
+  double clock_error() const { return clock_error_; }
+  /// Resume from a checkpoint: the particles are restored separately.
+  void restore_clock(double time, double clock_error, std::int64_t n_steps) {
+    time_ = time;
+    clock_error_ = clock_error;
+    n_steps_ = n_steps;
+  }
   const Particles<Dim>& particles() const { return particles_; }
   Particles<Dim>& particles() { return particles_; }
   const Grid<Dim>& grid() const { return grid_; }

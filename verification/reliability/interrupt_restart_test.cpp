@@ -1,0 +1,120 @@
+// SIGINT mid-run checkpoints and exits 3; --restart continues to a bit-identical probes.csv. A blow-up stops cleanly.
+#include "reference_table.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <spawn.h>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status)) << "terminated by a signal";
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> run_args(const fs::path& out) {
+  return {WCBSMPM_CLI, "run", std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300.toml", "--out", out.string(),
+          "--quiet", "--set", "domain.cell=0.04", "--set", "time.end=0.25", "--set", "output.vtu_dt=0.05",
+          "--set", "output.snapshot_times=[]"};
+}
+
+TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
+  const fs::path base = fs::path(WCBSMPM_RUNS_DIR) / "interrupt";
+  fs::remove_all(base);
+  const fs::path whole = base / "whole", cut = base / "cut";
+  ASSERT_EQ(wait_exit(spawn(run_args(whole))), 0);
+  const std::string expected = slurp(whole / "probes.csv");
+  const auto n_rows = std::count(expected.begin(), expected.end(), '\n');
+
+  // Interrupt once about a third of the rows are written.
+  const pid_t pid = spawn(run_args(cut));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    const std::string part = slurp(cut / "probes.csv.part");
+    if (std::count(part.begin(), part.end(), '\n') > n_rows / 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 3) << "interrupted runs exit with status 3";
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(cut / "probes.csv")) << "an interrupted run must not leave a finished-looking probes.csv";
+  EXPECT_TRUE(fs::exists(cut / "probes.partial.csv"));
+  std::ifstream manifest_in(cut / "manifest.json");
+  EXPECT_EQ(nlohmann::json::parse(manifest_in)["status"], "interrupted");
+  const std::string partial = slurp(cut / "probes.partial.csv");
+  EXPECT_LT(std::count(partial.begin(), partial.end(), '\n'), n_rows) << "interrupted too late to test anything";
+  EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "rows before the interrupt differ";
+
+  ASSERT_EQ(wait_exit(spawn({WCBSMPM_CLI, "run", "--restart", (cut / "checkpoint.bin").string(), "--out", cut.string(), "--quiet"})), 0);
+  EXPECT_TRUE(slurp(cut / "probes.csv") == expected) << "restarted probes.csv differs from the uninterrupted run";
+}
+
+TEST(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {
+  // Δt forced to 40× the CFL limit: the explicit scheme is unstable and must
+  // be caught at the first non-finite, out-of-box or out-of-range state.
+  const fs::path out = fs::path(WCBSMPM_RUNS_DIR) / "blow_up";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  auto args = run_args(out);
+  for (const char* s : {"time.dt=4.0e-3", "time.force=true", "output.dt=4.0e-3"}) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  const std::string command = [&] {
+    std::string c;
+    for (const auto& a : args) c += "'" + a + "' ";
+    return c + "2> '" + (out / "stderr.txt").string() + "'";
+  }();
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string message = slurp(out / "stderr.txt");
+  EXPECT_NE(message.find("at step "), std::string::npos) << message;
+  EXPECT_NE(message.find("t = "), std::string::npos) << message;
+  EXPECT_NE(message.find("particle "), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(out / "probes.csv"));
+  EXPECT_TRUE(fs::exists(out / "snapshots/failure.vtu"));
+  std::ifstream manifest_in(out / "manifest.json");
+  const auto manifest = nlohmann::json::parse(manifest_in);
+  EXPECT_EQ(manifest["status"], "failed");
+  // The probes written before the failure parse as a table.
+  const auto t = wcbsmpm::verification::read_column((out / "probes.partial.csv").string(), "t");
+  EXPECT_GE(t.size(), 1u);
+  EXPECT_LE(manifest["n_steps"].get<long>(), static_cast<long>(0.25 / 4.0e-3) + 1);
+}
+
+}  // namespace
