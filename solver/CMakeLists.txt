@@ -19,6 +19,7 @@ add_library(wcbsmpm_solver
   src/bspline_basis.cpp
   src/case_config.cpp
   src/checkpoint.cpp
+  src/cost_benchmark.cpp
   src/grid.cpp
   src/log.cpp
   src/output.cpp

@@ -1,6 +1,8 @@
 // The wcbsmpm command line: run a case, list the case keys. No physics here.
 #include "wcbsmpm/case_config.hpp"
 #include "wcbsmpm/checkpoint.hpp"
+#include "wcbsmpm/cost_benchmark.hpp"
+#include "wcbsmpm/output.hpp"
 #include "wcbsmpm/log.hpp"
 #include "wcbsmpm/runner.hpp"
 #include "wcbsmpm/version.hpp"
@@ -9,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
@@ -72,6 +75,25 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (results are bit-identical for any count)")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "no progress line");
 
+  wcbsmpm::CostBenchmarkOptions bench_options;
+  std::string bench_out = "bench";
+  CLI::App* bench = app.add_subcommand(
+      "bench",
+      "Reproduce the paper's Table 1: ms per step of the dam break for each order, cell size and dimension\n"
+      "(3D one cell thick with 2x2x2 particles per cell, as the paper; 2D with 2x2). Times windows of steps after\n"
+      "a warm-up and reports the median; writes DIR/bench.csv and prints the table with the paper's numbers.\n"
+      "The default 0.2 s of flow (20,000 steps, to T* = 1.1) covers collapse and run-out; --end 1.4 times the\n"
+      "whole run to T* = 8 (the 3D 0.01 m cases then take several minutes each).");
+  bench->add_option("--out", bench_out, "output folder for bench.csv")->capture_default_str();
+  bench->add_option("--end", bench_options.end_time_s, "simulated time per configuration (s)")->capture_default_str();
+  bench->add_option("--dims", bench_options.dims, "dimensions")->delimiter(',')->capture_default_str();
+  bench->add_option("--orders", bench_options.orders, "B-spline orders")->delimiter(',')->capture_default_str();
+  bench->add_option("--cells", bench_options.cells_m, "cell sizes (m)")->delimiter(',')->capture_default_str();
+  bench->add_option("--threads", bench_options.threads, "OpenMP threads")->check(CLI::Range(1, 1024))->capture_default_str();
+  bench->add_option("--window", bench_options.window_steps, "steps per timing window")->check(CLI::Range(1, 1000000))->capture_default_str();
+  bench->add_option("--case-2d", bench_options.case_2d, "2D case")->default_str("verification/cases/dambreak_lobovsky_h300.toml");
+  bench->add_option("--case-3d", bench_options.case_3d, "3D case")->default_str("verification/cases/dambreak_lobovsky_h300_3d.toml");
+
   bool markdown = false;
   CLI::App* keys = app.add_subcommand("keys", "List every case-file key: type, unit, default, allowed values, meaning.");
   keys->add_flag("--markdown", markdown, "as a Markdown table");
@@ -93,6 +115,30 @@ int main(int argc, char** argv) {
   if (*keys) {
     std::fputs(keys_reference(markdown).c_str(), stdout);
     return 0;
+  }
+
+  if (*bench) {
+    try {
+      if (bench_options.case_2d.empty()) bench_options.case_2d = "verification/cases/dambreak_lobovsky_h300.toml";
+      if (bench_options.case_3d.empty()) bench_options.case_3d = "verification/cases/dambreak_lobovsky_h300_3d.toml";
+      const auto rows = wcbsmpm::run_cost_benchmark(bench_options, [](const std::string& m) { wcbsmpm::log::info(m); });
+      std::filesystem::create_directories(bench_out);
+      wcbsmpm::write_file_atomically(std::filesystem::path(bench_out) / "bench.csv", wcbsmpm::cost_table_csv(rows, WCBSMPM_GIT_HASH));
+      std::string table = fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10} {:>10} {:>8}\n", "dim", "order", "cell", "particles",
+                                      "threads", "ms/step", "paper ms", "speedup");
+      for (const auto& r : rows)
+        table += fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10.4f} {:>10} {:>8}\n", r.dim, r.order, r.cell_m, r.n_particles,
+                             r.threads, r.ms_per_step, r.paper_ms > 0 ? fmt::format("{:.3f}", r.paper_ms) : "-",
+                             r.paper_ms > 0 ? fmt::format("{:.1f}x", r.paper_ms / r.ms_per_step) : "-");
+      std::fputs(table.c_str(), stdout);
+      return 0;
+    } catch (const wcbsmpm::CaseError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return exit_bad_input;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return exit_run_failed;
+    }
   }
 
   std::string command_line;

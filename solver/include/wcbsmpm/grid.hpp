@@ -94,4 +94,25 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
   }
 }
 
+/// Visit a particle's stencil row by row along x (sum factorisation): for each
+/// of the (q+1)^(Dim−1) rows, f(I_row, S_t, dS_t) where the row holds the DOFs
+/// I_row + a, a = 0..q, with S_Ip = S[0][a]·S_t and
+/// ∇S_Ip = (dS[0][a]·S_t, S[0][a]·dS_t[0], …): S_t is the product of the
+/// transverse factors and dS_t[k] the same product with axis k+1
+/// differentiated. Kernels then apply the x-factors in a short inner loop.
+template <int Dim, int Order, class F>
+inline void for_each_stencil_row(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, F&& f) {
+  constexpr int s = Order + 1;
+  const DofIndex I0 = grid.first_dof(w);
+  if constexpr (Dim == 2) {
+    for (int b = 0; b < s; ++b)
+      f(I0 + static_cast<std::size_t>(b) * grid.stride(1), w.S[1][b], std::array<double, 1>{w.dS[1][b]});
+  } else {
+    for (int c = 0; c < s; ++c)
+      for (int b = 0; b < s; ++b)
+        f(I0 + static_cast<std::size_t>(c) * grid.stride(2) + static_cast<std::size_t>(b) * grid.stride(1),
+          w.S[1][b] * w.S[2][c], std::array<double, 2>{w.dS[1][b] * w.S[2][c], w.S[1][b] * w.dS[2][c]});
+  }
+}
+
 }  // namespace wcbsmpm

@@ -57,8 +57,8 @@ class Stepper {
   void step(double dt) {
     compute_weights(basis_, particles_, weights_);
     schedule_.build(weights_);
-    particles_to_grid(particles_, weights_, schedule_, gravity_, grid_);   // steps 1–2
-    update_grid(dt, mass_threshold_, walls_, grid_);                      // steps 3–4
+    particles_to_grid(particles_, weights_, schedule_, grid_);            // steps 1–2
+    update_grid(dt, mass_threshold_, gravity_, walls_, grid_);            // steps 3–4
     advance_clock(dt);
     grid_to_particles(grid_, weights_, dt, gate_, time_, particles_);     // step 5
     remap_velocity(particles_, weights_, schedule_, mass_threshold_, walls_, grid_);  // step 6

@@ -20,37 +20,61 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
   for (std::ptrdiff_t p = 0; p < n; ++p) basis.compute(particles.x_p[static_cast<std::size_t>(p)], weights[static_cast<std::size_t>(p)]);
 }
 
-/// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6), internal force
-/// −Σ ∇S_Ip·σ_p V_p (eq. 7) and gravity Σ S_Ip m_p b (eq. 8) on the DOFs.
+/// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6) and internal force
+/// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs. The body force of eq. 8,
+/// Σ S_Ip m_p b, is m_I b for a uniform b and is added by update_grid().
 template <int Dim, int Order>
 void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
-                       const StripSchedule& schedule, const Vec<Dim>& gravity, Grid<Dim>& grid) {
+                       const StripSchedule& schedule, Grid<Dim>& grid) {
   grid.clear();
   schedule.for_each_particle([&](std::size_t p) {
+    const auto& w = weights[p];
     const double m_p = particles.m_p[p];
     const Vec<Dim> mv_p = m_p * particles.v_p[p];
     const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
-    const Vec<Dim> mb_p = m_p * gravity;
-    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>& grad_S_Ip) {
-      grid.m_I[I] += S_Ip * m_p;
-      grid.mv_I[I] += S_Ip * mv_p;
-      grid.f_I[I] += S_Ip * mb_p - sigmaV_p * grad_S_Ip;
+    // Row by row: σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}).
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
+      const double m_row = S_t * m_p;
+      const Vec<Dim> mv_row = S_t * mv_p;
+      const Vec<Dim> along_x = S_t * sigmaV_p.col(0);
+      Vec<Dim> across = dS_t[0] * sigmaV_p.col(1);
+      if constexpr (Dim == 3) across += dS_t[1] * sigmaV_p.col(2);
+      for (int a = 0; a <= Order; ++a) {
+        const DofIndex I = I_row + static_cast<std::size_t>(a);
+        const double S_x = w.S[0][a], dS_x = w.dS[0][a];
+        grid.m_I[I] += S_x * m_row;
+        grid.mv_I[I] += S_x * mv_row;
+        grid.f_I[I] -= dS_x * along_x + S_x * across;
+      }
     });
   });
 }
 
-/// Step 3–4: v_I = mv_I/m_I, a_I = f_I/m_I (eq. 9), v_I^{k+1} = v_I + a_I Δt
-/// (eq. 10), then the slip walls on a_I and v_I^{k+1}. DOFs lighter than
-/// mass_threshold (kg) are empty: zero velocity and acceleration.
+/// Steps 1–2 with the body force summed over particles as written in eq. 8,
+/// Σ S_Ip m_p b (for a non-uniform b; pair with the update_grid() without b).
+template <int Dim, int Order>
+void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                       const StripSchedule& schedule, const Vec<Dim>& gravity, Grid<Dim>& grid) {
+  particles_to_grid(particles, weights, schedule, grid);
+  schedule.for_each_particle([&](std::size_t p) {
+    const Vec<Dim> mb_p = particles.m_p[p] * gravity;
+    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) { grid.f_I[I] += S_Ip * mb_p; });
+  });
+}
+
+/// Step 3–4: v_I = mv_I/m_I, a_I = (f_int_I + m_I b)/m_I (eqs. 8–9),
+/// v_I^{k+1} = v_I + a_I Δt (eq. 10), then the slip walls on a_I and
+/// v_I^{k+1}. DOFs lighter than mass_threshold (kg) are empty: zero velocity
+/// and acceleration.
 template <int Dim>
-void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
+void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
   const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     const double m_I = grid.m_I[I];
     if (m_I > mass_threshold) {
-      grid.a_I[I] = grid.f_I[I] / m_I;
+      grid.a_I[I] = grid.f_I[I] / m_I + gravity;
       grid.v_I[I] = grid.mv_I[I] / m_I + dt * grid.a_I[I];
     } else {
       grid.a_I[I].setZero();
@@ -59,6 +83,12 @@ void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, 
   }
   walls.apply(grid.a_I);
   walls.apply(grid.v_I);
+}
+
+/// Steps 3–4 when f_I already holds the body force (eq. 8 summed over particles).
+template <int Dim>
+void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
+  update_grid(dt, mass_threshold, Vec<Dim>::Zero().eval(), walls, grid);
 }
 
 /// Step 5 (eqs. 11–12, FLIP): v_p += Δt Σ S_Ip a_I, x_p += Δt Σ S_Ip v_I^{k+1},
@@ -70,10 +100,16 @@ void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(i);
+    const auto& w = weights[p];
     Vec<Dim> a_p = Vec<Dim>::Zero(), v_p = Vec<Dim>::Zero();
-    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) {
-      a_p += S_Ip * grid.a_I[I];
-      v_p += S_Ip * grid.v_I[I];
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+      Vec<Dim> a_row = Vec<Dim>::Zero(), v_row = Vec<Dim>::Zero();
+      for (int a = 0; a <= Order; ++a) {
+        a_row += w.S[0][a] * grid.a_I[I_row + static_cast<std::size_t>(a)];
+        v_row += w.S[0][a] * grid.v_I[I_row + static_cast<std::size_t>(a)];
+      }
+      a_p += S_t * a_row;
+      v_p += S_t * v_row;
     });
     const double x_old = particles.x_p[p][0];
     particles.v_p[p] += dt * a_p;
@@ -89,8 +125,12 @@ void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleW
                     const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
                     Grid<Dim>& grid) {
   schedule.for_each_particle([&](std::size_t p) {
+    const auto& w = weights[p];
     const Vec<Dim> mv_p = particles.m_p[p] * particles.v_p[p];
-    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) { grid.mv_bar_I[I] += S_Ip * mv_p; });
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+      const Vec<Dim> mv_row = S_t * mv_p;
+      for (int a = 0; a <= Order; ++a) grid.mv_bar_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
+    });
   });
   const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
 #pragma omp parallel for schedule(static)
@@ -108,8 +148,18 @@ void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleW
 /// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).
 template <int Dim, int Order>
 Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w) {
+  // Row by row: Σ_a v̄ ⊗ ∇S = (S_t Σ_a dS_x v̄) e_xᵀ + Σ_k dS_t[k] (Σ_a S_x v̄) e_{k+1}ᵀ.
   Mat<Dim> L = Mat<Dim>::Zero();
-  for_each_stencil_dof(grid, w, [&](DofIndex I, double, const Vec<Dim>& grad_S_Ip) { L.noalias() += grid.v_bar_I[I] * grad_S_Ip.transpose(); });
+  for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
+    Vec<Dim> with_dS_x = Vec<Dim>::Zero(), with_S_x = Vec<Dim>::Zero();
+    for (int a = 0; a <= Order; ++a) {
+      const Vec<Dim>& v = grid.v_bar_I[I_row + static_cast<std::size_t>(a)];
+      with_dS_x += w.dS[0][a] * v;
+      with_S_x += w.S[0][a] * v;
+    }
+    L.col(0) += S_t * with_dS_x;
+    for (int k = 1; k < Dim; ++k) L.col(k) += dS_t[static_cast<std::size_t>(k - 1)] * with_S_x;
+  });
   return L;
 }
 
