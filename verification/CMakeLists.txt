@@ -13,10 +13,12 @@ target_compile_options(wcbsmpm_verification_support PRIVATE -Wno-stringop-trunca
 set(WCBSMPM_RUNS_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(WCBSMPM_CASES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 
-# wcbsmpm_case_run(NAME CASE [SET k=v ...]): a CTest fixture that runs a case once
-# into runs/NAME; the tests that check it declare FIXTURES_REQUIRED NAME.
+# wcbsmpm_case_run(NAME CASE [GROUP G] [SET k=v ...]): a CTest fixture that runs a case
+# once into runs/NAME; the tests that check it declare FIXTURES_REQUIRED NAME, or the
+# GROUP name shared by several runs (gtest_discover_tests cannot pass a list of
+# fixtures through PROPERTIES, so checks of several runs require their group).
 function(wcbsmpm_case_run name case_file)
-  cmake_parse_arguments(ARG "" "LABELS;THREADS" "SET" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABELS;THREADS;GROUP" "SET" ${ARGN})
   if(NOT ARG_THREADS)
     set(ARG_THREADS 1)
   endif()
@@ -26,7 +28,7 @@ function(wcbsmpm_case_run name case_file)
   endforeach()
   add_test(NAME run.${name}
     COMMAND wcbsmpm run ${WCBSMPM_CASES_DIR}/${case_file} --out ${WCBSMPM_RUNS_DIR}/${name} --quiet --threads ${ARG_THREADS} ${args})
-  set_tests_properties(run.${name} PROPERTIES FIXTURES_SETUP ${name} LABELS "${ARG_LABELS}" PROCESSORS ${ARG_THREADS})
+  set_tests_properties(run.${name} PROPERTIES FIXTURES_SETUP "${name};${ARG_GROUP}" LABELS "${ARG_LABELS}" PROCESSORS ${ARG_THREADS})
 endfunction()
 
 # A gtest executable whose tests get a label; fixtures are attached by the caller.
