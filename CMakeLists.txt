@@ -10,6 +10,7 @@ endif()
 
 option(WCBSMPM_BUILD_TESTS "Build the verification suite" ON)
 option(WCBSMPM_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(WCBSMPM_FUZZ "Build the libFuzzer target of the case loader (clang)" OFF)
 
 # Every dependency is a Debian package (ci/install_deps.sh); nothing is downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -27,6 +28,9 @@ target_compile_options(wcbsmpm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 add_subdirectory(solver)
 if(WCBSMPM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(WCBSMPM_FUZZ)
+  add_subdirectory(verification/fuzz)
 endif()
 if(WCBSMPM_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,14 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )
+# Optional groups: "fuzz" (clang and its libFuzzer runtime), "browser" (Chromium for the report test).
+for group in "$@"; do
+  case "$group" in
+    fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    browser) packages+=(chromium) ;;
+    *) echo "install_deps.sh: unknown group '$group'" >&2; exit 1 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

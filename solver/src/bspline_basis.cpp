@@ -14,8 +14,10 @@ double ratio(double a, double b) { return b == 0.0 ? 0.0 : a / b; }
 double degree_zero(const KnotVector& knots, int i, double xi) {
   const double lo = knots.knot(i), hi = knots.knot(i + 1);
   if (lo == hi) return 0.0;
+  // ξ = back(): only the last non-empty span counts (also for unclamped ends).
+  if (xi == knots.back()) return i == knots.find_span(xi) ? 1.0 : 0.0;
   if (lo <= xi && xi < hi) return 1.0;
-  return (xi == knots.back() && hi == knots.back()) ? 1.0 : 0.0;
+  return 0.0;
 }
 
 double value(const KnotVector& knots, int i, int q, double xi) {

@@ -251,7 +251,8 @@ void apply_override(toml::table& root, const std::string& assignment) {
 
   toml::table* table = &root;
   for (std::size_t s = 0; s < segments.size(); ++s) {
-    const auto& [name, index] = segments[s];
+    const std::string name = segments[s].first;  // copies: clang 14 cannot capture structured bindings
+    const std::optional<std::size_t> index = segments[s].second;
     const bool last = s + 1 == segments.size();
     toml::node* node = table->get(name);
     if (index) {

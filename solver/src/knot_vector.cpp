@@ -14,7 +14,7 @@ KnotVector KnotVector::open_uniform(double length, int n_cells, int order) {
   knots.reserve(static_cast<std::size_t>(n_cells + 2 * order + 1));
   for (int i = 0; i < order; ++i) knots.push_back(0.0);
   // Interior knots as (i / N)·L so that the last one is exactly L.
-  for (int i = 0; i <= n_cells; ++i) knots.push_back(length * static_cast<double>(i) / n_cells);
+  for (int i = 0; i <= n_cells; ++i) knots.push_back(length * (static_cast<double>(i) / n_cells));
   for (int i = 0; i < order; ++i) knots.push_back(length);
   return KnotVector(std::move(knots), order);
 }

@@ -117,7 +117,8 @@ void write_snapshot_csv(const std::filesystem::path& path, const Particles<Dim>&
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
   fmt::format_to(out, "# particle snapshot at t = {:.9g} s; SI units (m, m/s, Pa, kg/m^3)\n", time);
-  fmt::format_to(out, Dim == 2 ? "x,y,vx,vy,speed,p,rho\n" : "x,y,z,vx,vy,vz,speed,p,rho\n");
+  const std::string header = Dim == 2 ? "x,y,vx,vy,speed,p,rho\n" : "x,y,z,vx,vy,vz,speed,p,rho\n";
+  b.append(header.data(), header.data() + header.size());
   for (std::size_t p = 0; p < particles.n_particles(); ++p) {
     const auto& x = particles.x_p[p];
     const auto& v = particles.v_p[p];

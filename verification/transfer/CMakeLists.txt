@@ -1,1 +1,7 @@
-# label: transfer (see verification/README.md)
+# label: transfer (see verification/README.md) — layer 2, single-particle transfers.
+wcbsmpm_gtest(single_particle_transfer_test transfer
+  single_particle_transfer_test.cpp
+  single_particle_motion_test.cpp)
+gtest_discover_tests(single_particle_transfer_test PROPERTIES LABELS transfer
+  # One particle, ~1000 DOFs: OpenMP start-up would dominate, and the machine is shared.
+  ENVIRONMENT OMP_NUM_THREADS=1)

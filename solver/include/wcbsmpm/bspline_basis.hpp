@@ -85,7 +85,11 @@ class SpanPolynomials {
       first = static_cast<int>(cell);
       if (first < 0) first = 0;
       if (first > last_) first = last_;
-      t = u - first;
+      // floor() of the scaled coordinate can land one cell off exactly on a
+      // grid line; the knots decide (span k holds ξ_k ≤ ξ < ξ_{k+1}).
+      if (first < last_ && xi >= knots_.knot(first + Order + 1)) ++first;
+      else if (first > 0 && xi < knots_.knot(first + Order)) --first;
+      t = (xi - knots_.knot(first + Order)) * inverse_spacing_;
     } else {
       const int k = knots_.find_span(xi);
       first = k - Order;
