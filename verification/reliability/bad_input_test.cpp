@@ -45,7 +45,11 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputTest, FailsWithOneLineNamingTheProblemAndWritesNothing) {
   const BadInput& input = GetParam();
-  const fs::path work = fs::path(WCBSMPM_RUNS_DIR) / "bad_inputs" / input.file;
+  // One folder per input and arguments: ctest runs these in parallel.
+  std::string folder = input.file + "_" + input.args;
+  for (char& c : folder)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.') c = '_';
+  const fs::path work = fs::path(WCBSMPM_RUNS_DIR) / "bad_inputs" / folder;
   fs::remove_all(work);
   fs::create_directories(work);
   const fs::path out = work / "out", err = work / "stderr.txt";
