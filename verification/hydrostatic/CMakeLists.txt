@@ -1,1 +1,66 @@
-# label: hydrostatic (see verification/README.md)
+# label: hydrostatic (see verification/README.md) — layer 3, the hydrostatic column and the q = 3 wall-quadrature pitfall.
+#
+# Each run is a CTest fixture (the CLI, once); the gtest checks read its
+# probes.csv, manifest.json and the CSV snapshots at t = 0 and 0.5 s.
+set(_snap output.snapshot_times=[0,0.5] output.snapshot_csv=true)
+# The q = 3 fix (verification/README.md): Gauss–Legendre placement, 3 particles per cell per axis.
+set(_q3_fix "block[0].placement=\"gauss\"" block[0].ppc=3)
+set(_cells 004 002 001)
+set(_cell_004 0.04)
+set(_cell_002 0.02)
+set(_cell_001 0.01)
+
+# Runs join a fixture GROUP; each group of checks requires its group
+# (gtest_discover_tests cannot pass a list of fixtures).
+foreach(d IN LISTS _cells)
+  # At-rest start, q = 1 and 2 in the paper's configuration (2 particles per
+  # cell per axis at the centres of equal sub-boxes), q = 3 in the fixed one
+  # (_q3_fix; verification/README.md, "The q = 3 pitfall").
+  foreach(q 1 2)
+    wcbsmpm_case_run(hydrostatic_q${q}_d${d} hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_at_rest
+      SET basis.order=${q} domain.cell=${_cell_${d}} ${_snap})
+  endforeach()
+  wcbsmpm_case_run(hydrostatic_q3_d${d} hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_at_rest
+    SET basis.order=3 domain.cell=${_cell_${d}} ${_q3_fix} ${_snap})
+endforeach()
+
+# The paper's configuration at q = 3: the defect, characterised at Δ = 0.04 and
+# 0.02 m (Δ = 0.01 m, 80 s more on a loaded machine, is measured once and
+# reported in verification/README.md).
+foreach(d 004 002)
+  wcbsmpm_case_run(hydrostatic_q3_paper_d${d} hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_q3_paper
+    SET basis.order=3 domain.cell=${_cell_${d}} ${_snap})
+endforeach()
+
+# Settling start (uniform density ρ0, P = 0 everywhere) at Δ = 0.04 m to 2 s,
+# kinetic energy sampled every millisecond (the acoustic period is 4h/c = 12 ms).
+foreach(q 1 2 3)
+  set(_placement)
+  if(q EQUAL 3)
+    set(_placement ${_q3_fix})
+  endif()
+  wcbsmpm_case_run(settling_q${q}_d004 hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_settling
+    SET basis.order=${q} domain.cell=0.04 "block[0].density=\"uniform\"" ${_placement}
+        time.end=2.0 output.dt=0.001)
+endforeach()
+
+# Reading a run's outputs and the reference profiles, shared by the checks below.
+add_library(wcbsmpm_hydrostatic_support STATIC run_outputs.cpp)
+target_link_libraries(wcbsmpm_hydrostatic_support PUBLIC wcbsmpm_verification_support PRIVATE nlohmann_json::nlohmann_json wcbsmpm_warnings)
+
+# Each group of checks waits only for the runs it reads.
+wcbsmpm_gtest(hydrostatic_column_test hydrostatic hydrostatic_column_test.cpp)
+target_link_libraries(hydrostatic_column_test PRIVATE wcbsmpm_hydrostatic_support)
+gtest_discover_tests(hydrostatic_column_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_at_rest)
+
+wcbsmpm_gtest(paper_cubic_configuration_test hydrostatic paper_cubic_configuration_test.cpp)
+target_link_libraries(paper_cubic_configuration_test PRIVATE wcbsmpm_hydrostatic_support)
+gtest_discover_tests(paper_cubic_configuration_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_q3_paper)
+
+wcbsmpm_gtest(settling_column_test hydrostatic settling_column_test.cpp)
+target_link_libraries(settling_column_test PRIVATE wcbsmpm_hydrostatic_support)
+gtest_discover_tests(settling_column_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_settling)
+
+# The mechanism of the q = 3 defect and the placement option that fixes it, in process (no run needed).
+wcbsmpm_gtest(wall_quadrature_test hydrostatic wall_quadrature_test.cpp particle_placement_test.cpp)
+gtest_discover_tests(wall_quadrature_test PROPERTIES LABELS hydrostatic)

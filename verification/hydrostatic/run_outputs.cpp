@@ -1,0 +1,62 @@
+// Reading a hydrostatic-column run and its reference pressure profiles (see run_outputs.hpp).
+#include "run_outputs.hpp"
+
+#include "reference_table.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace wcbsmpm::verification::hydrostatic {
+namespace {
+
+nlohmann::json read_manifest(const std::string& directory) {
+  std::ifstream in(directory + "/manifest.json");
+  if (!in) throw std::runtime_error("cannot open " + directory + "/manifest.json");
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+std::vector<double> RunOutputs::probe(const std::string& column) const { return read_column(directory_ + "/probes.csv", column); }
+
+std::string RunOutputs::status() const { return read_manifest(directory_)["status"].get<std::string>(); }
+
+std::size_t RunOutputs::n_particles() const { return read_manifest(directory_)["n_particles"].get<std::size_t>(); }
+
+Snapshot RunOutputs::snapshot(long long step) const {
+  const std::string path = directory_ + fmt::format("/snapshots/particles_{:09d}.csv", step);
+  Snapshot s;
+  s.x = read_column(path, "x");
+  s.y = read_column(path, "y");
+  s.speed = read_column(path, "speed");
+  s.p = read_column(path, "p");
+  return s;
+}
+
+double linear_hydrostatic_pressure(const ColumnPhysics& fluid, double surface_m, double y_m) {
+  return fluid.rho0 * fluid.g * (surface_m - y_m);
+}
+
+double tait_hydrostatic_pressure(const ColumnPhysics& fluid, double mass_per_width_kg_per_m, double y_m) {
+  const double B = fluid.rho0 * fluid.c * fluid.c / fluid.gamma;
+  const double e = (fluid.gamma - 1.0) / fluid.gamma;
+  const double u0 = 1.0 + fluid.g * mass_per_width_kg_per_m / B;
+  const double ue = std::pow(u0, e) - e * fluid.rho0 * fluid.g * y_m / B;
+  return B * (std::pow(ue, 1.0 / e) - 1.0);
+}
+
+double relative_l2(const std::vector<double>& actual, const std::vector<double>& expected) {
+  if (actual.size() != expected.size() || actual.empty()) throw std::invalid_argument("relative_l2: sizes differ or are zero");
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < actual.size(); ++i) {
+    num += (actual[i] - expected[i]) * (actual[i] - expected[i]);
+    den += expected[i] * expected[i];
+  }
+  return std::sqrt(num / den);
+}
+
+}  // namespace wcbsmpm::verification::hydrostatic
