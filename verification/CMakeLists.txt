@@ -3,10 +3,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Support code shared by the tests: reference-table reading, tolerances, oracles.
-add_library(wcbsmpm_verification_support STATIC support/reference_table.cpp)
+# Support code shared by the checks and the report: reference tables, tolerances, oracles, the
+# refinement-study fit (ConvergenceStudy) and the 1D Lagrangian reference of the grid-crossing study.
+add_library(wcbsmpm_verification_support STATIC
+  support/reference_table.cpp support/convergence_study.cpp support/lagrangian_1d.cpp)
 target_include_directories(wcbsmpm_verification_support PUBLIC support)
-target_link_libraries(wcbsmpm_verification_support PUBLIC wcbsmpm_solver Threads::Threads PRIVATE wcbsmpm_warnings)
+target_link_libraries(wcbsmpm_verification_support PUBLIC wcbsmpm_solver Threads::Threads fmt::fmt PRIVATE wcbsmpm_warnings)
 # fast-cpp-csv-parser's error class copies file names with strncpy; its truncation warning is not ours.
 target_compile_options(wcbsmpm_verification_support PRIVATE -Wno-stringop-truncation)
 

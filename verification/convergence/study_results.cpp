@@ -1,0 +1,24 @@
+// Reading the convergence studies' tables from the run folder.
+#include "study_results.hpp"
+
+#include "reference_table.hpp"
+
+namespace wcbsmpm::verification {
+
+std::filesystem::path convergence_folder() { return std::filesystem::path(WCBSMPM_RUNS_DIR) / "convergence"; }
+
+std::filesystem::path study_folder(const std::string& study) { return convergence_folder() / study; }
+
+ConvergenceStudy load_study(const std::string& study, const std::string& table) {
+  return ConvergenceStudy::read_csv(study_folder(study) / (table + ".csv"));
+}
+
+std::vector<double> level_column(const std::string& study, const std::string& column) {
+  return read_column((study_folder(study) / "levels.csv").string(), column);
+}
+
+std::string describe(const std::string& study, const ConvergenceStudy& s) {
+  return study + "/" + s.name() + "\n" + s.markdown();
+}
+
+}  // namespace wcbsmpm::verification
