@@ -43,9 +43,10 @@ const std::vector<KeySpec>& case_keys() {
       {"time.max_cfl", "float", "-", "0.5", "(0, 1]", "largest CFL number a fixed Δt may have"},
       {"time.force", "boolean", "-", "false", "true/false", "run a fixed Δt above time.max_cfl anyway"},
       {"reference.h0", "float", "m", "height of block[0]", "> 0", "height used for T* = t √(g/h0), L* = L/h0, H* = h/h0"},
-      {"gauge[].name", "string", "-", "required", "letters, digits, _; unique", "gauge name; probes.csv gets a column H_<name>"},
-      {"gauge[].x", "float", "m", "required", "[0, Lx]", "gauge position; h = largest particle y within one cell width centred on x"},
+      {"gauge[].name", "string", "-", "required", "letters, digits, _; unique", "gauge name; probes.csv gets the columns H_NAME and Htop_NAME"},
+      {"gauge[].x", "float", "m", "required", "[0, Lx]", "gauge position; h = largest particle y within one cell width centred on x (the paper's rule), spray excluded (probes.gauge_gap_cells); Htop_NAME is the rule without exclusion"},
       {"probes.front_gap_cells", "float", "cells", "2", ">= 0", "particles beyond an x-gap wider than this many cells are spray, not the front (0: the largest x of all particles)"},
+      {"probes.gauge_gap_cells", "float", "cells", "2", ">= 0", "walking down a gauge's band from its top, a particle whose next neighbour below (or the bed) is further than this many cells is spray, not the water level (0: the paper's rule, the largest y in the band)"},
       {"output.dt", "float", "s", "time.end/200", "> 0", "probe sampling interval (probes.csv)"},
       {"output.vtu_dt", "float", "s", "0", ">= 0", "VTU snapshot interval; 0 = only output.snapshot_times"},
       {"output.snapshot_times", "array of floats", "s", "[]", "each in [0, time.end]", "extra snapshot times"},
@@ -457,6 +458,8 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
   auto& probes = r.table(root, "probes");
   c.front_gap_cells = r.real(probes, "probes.", "front_gap_cells", 2.0);
   if (!(c.front_gap_cells >= 0.0)) r.fail("probes.front_gap_cells", *probes.get("front_gap_cells"), "a gap >= 0 cells");
+  c.gauge_gap_cells = r.real(probes, "probes.", "gauge_gap_cells", 2.0);
+  if (!(c.gauge_gap_cells >= 0.0)) r.fail("probes.gauge_gap_cells", *probes.get("gauge_gap_cells"), "a gap >= 0 cells");
 
   auto& output = r.table(root, "output");
   c.output_interval_s = r.real(output, "output.", "dt", c.end_time_s / 200.0);

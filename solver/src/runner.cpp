@@ -85,12 +85,14 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
 
   std::vector<std::string> columns = {"t", "T_star", "L_star"};
   for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
+  for (const auto& gauge : config.gauges) columns.push_back("Htop_" + gauge.name);
   for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
   const std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
-                    fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 with h0 = {} m, g = {} m/s^2", h0, g),
+                    fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 (Htop_<gauge> without spray exclusion) with h0 = {} m, g = {} m/s^2", h0, g),
                     "units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s",
-                    fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x",
-                                config.front_gap_cells, 0.5 * spacing[0])};
+                    fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x, "
+                                "a particle more than {} cells above the next one below is spray",
+                                config.front_gap_cells, 0.5 * spacing[0], config.gauge_gap_cells)};
   ProbeFile probes = restarting ? ProbeFile(out, progress.probe_rows, columns.size()) : ProbeFile(out, probe_comments, columns);
   std::vector<double> scratch;
   long long last_sampled_step = restarting ? progress.last_sampled_step : -1;
@@ -99,7 +101,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     const double t = stepper.time();
     const double front = surge_front(state, config.front_gap_cells * spacing[0], scratch);
     std::vector<double> row = {t, t * time_scale, front / h0};
-    for (const auto& gauge : config.gauges) row.push_back(water_level(state, gauge.x_m, 0.5 * spacing[0]) / h0);
+    for (const auto& gauge : config.gauges)
+      row.push_back(water_level(state, gauge.x_m, 0.5 * spacing[0], config.gauge_gap_cells * spacing[0], scratch) / h0);
+    for (const auto& gauge : config.gauges) row.push_back(top_of_band(state, gauge.x_m, 0.5 * spacing[0]) / h0);
     const Totals tot = totals(state);
     for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
     probes.row(row);

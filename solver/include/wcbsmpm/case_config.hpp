@@ -71,6 +71,7 @@ struct CaseConfig {
   double reference_height_m = 1.0;
   std::vector<GaugeConfig> gauges;
   double front_gap_cells = 2.0;       ///< spray separated by more than this many cells is not the front
+  double gauge_gap_cells = 2.0;       ///< spray above a vertical gap wider than this many cells is not the water level
   double output_interval_s = 0.0;
   double snapshot_interval_s = 0.0;   ///< 0: no periodic snapshots
   std::vector<double> snapshot_times_s;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -27,15 +28,36 @@ double surge_front(const Particles<Dim>& particles, double gap, std::vector<doub
   return scratch.back();
 }
 
-/// Water level h at x_gauge: the largest particle y within the band
-/// |x_p − x_gauge| ≤ half_width (the paper's rule, one cell wide); 0 when the
-/// band holds no particle.
+/// Largest particle y within the band |x_p − x_gauge| ≤ half_width: the
+/// paper's gauge rule as written (one cell wide); 0 when the band is empty.
 template <int Dim>
-double water_level(const Particles<Dim>& particles, double x_gauge, double half_width) {
+double top_of_band(const Particles<Dim>& particles, double x_gauge, double half_width) {
   double h = 0.0;
   for (std::size_t p = 0; p < particles.n_particles(); ++p)
     if (std::abs(particles.x_p[p][0] - x_gauge) <= half_width) h = std::max(h, particles.x_p[p][1]);
   return h;
+}
+
+/// Water level h at x_gauge: the paper's rule (largest particle y in the band
+/// |x_p − x_gauge| ≤ half_width) with spray excluded: walking down the band
+/// from its top, a particle counts as water only if the next one below it
+/// (or the bed, y = 0) is within `gap` (m). A lone particle held against the
+/// ceiling by the slip wall, or a droplet above the bore, is therefore not
+/// read as water, while an overturning jet (a sheet with air below it) is.
+/// gap = 0 gives top_of_band.
+template <int Dim>
+double water_level(const Particles<Dim>& particles, double x_gauge, double half_width, double gap,
+                   std::vector<double>& scratch) {
+  if (gap <= 0.0) return top_of_band(particles, x_gauge, half_width);
+  scratch.clear();
+  for (std::size_t p = 0; p < particles.n_particles(); ++p)
+    if (std::abs(particles.x_p[p][0] - x_gauge) <= half_width) scratch.push_back(particles.x_p[p][1]);
+  std::sort(scratch.begin(), scratch.end(), std::greater<>());
+  for (std::size_t i = 0; i < scratch.size(); ++i) {
+    const double below = i + 1 < scratch.size() ? scratch[i + 1] : 0.0;
+    if (scratch[i] - below <= gap) return scratch[i];
+  }
+  return 0.0;
 }
 
 /// Global totals of the particle state.
