@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash ci/install_deps.sh
+bash ci/install_deps.sh browser
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release "$@"

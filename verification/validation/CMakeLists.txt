@@ -1,1 +1,39 @@
-# label: validation (see verification/README.md)
+# label: validation (see verification/README.md and README.md here)
+# The dam break of Lobovský et al. (2014), H = 300 mm, against the digitised curves (issue 4).
+# The paper's set-up (Δ = 0.02 m, gate at 2 m/s, Δt = 1e-5 s, to T* = 8) is run once per order
+# as a fixture and checked many times; the particle snapshots at the paper's Fig. 6 instants
+# (case output.snapshot_times, CSV) are kept for claim C7, periodic VTU output is off.
+# One thread per run (ctest -j2 runs two at once): on the shared 2-core machine a 2-thread
+# OpenMP run under load took 5.1 ms/step against 0.15 ms/step for one thread when idle.
+set(validation_runs)
+foreach(q 1 2 3)
+  wcbsmpm_case_run(validation_q${q}_d002 dambreak_lobovsky_h300.toml LABELS validation
+    GROUP validation_d002 SET basis.order=${q} output.vtu_dt=0)
+  list(APPEND validation_runs validation_q${q}_d002)
+endforeach()
+
+# The claims ledger of these runs: metrics.json, claims.json, claims.md.
+set(validation_ledger_dir ${WCBSMPM_RUNS_DIR}/validation_ledger_d002)
+set(validation_run_dirs)
+foreach(run IN LISTS validation_runs)
+  list(APPEND validation_run_dirs ${WCBSMPM_RUNS_DIR}/${run})
+endforeach()
+add_test(NAME validate.ledger_d002
+  COMMAND wcbsmpm-validate ${validation_run_dirs} --out ${validation_ledger_dir} --quiet)
+set_tests_properties(validate.ledger_d002 PROPERTIES
+  FIXTURES_REQUIRED validation_d002 FIXTURES_SETUP validation_ledger_d002 LABELS validation)
+
+# Metric definitions on synthetic curves and on the experimental tables (no run needed).
+wcbsmpm_gtest(validation_metrics_test validation metrics_test.cpp)
+target_link_libraries(validation_metrics_test PRIVATE wcbsmpm_validation)
+gtest_discover_tests(validation_metrics_test PROPERTIES LABELS validation)
+
+# The tolerances of issue 4 on the three runs.
+wcbsmpm_gtest(dambreak_validation_test validation dambreak_validation_test.cpp)
+target_link_libraries(dambreak_validation_test PRIVATE wcbsmpm_validation)
+gtest_discover_tests(dambreak_validation_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_d002)
+
+# The ledger written by wcbsmpm-validate: a verdict for every claim, consistent with its checks.
+wcbsmpm_gtest(claims_ledger_test validation claims_ledger_test.cpp)
+target_compile_definitions(claims_ledger_test PRIVATE WCBSMPM_LEDGER_DIR="${validation_ledger_dir}")
+gtest_discover_tests(claims_ledger_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_ledger_d002)

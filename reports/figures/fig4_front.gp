@@ -1,0 +1,18 @@
+# Fig. 4 of the paper: surge-front position L* against T* for each order, with the experiment.
+# gnuplot -e "dir='reports/figures'; runs='DIR1 DIR2 DIR3'; orders='1 2 3'; ref='reference_data/lobovsky2014_h300'; out='fig4'" fig4_front.gp
+load dir.'/style.gp'
+set xlabel 'T* = t (g/h_0)^{1/2}'
+set ylabel 'L* = L/h_0'
+set xrange [0:3.2]
+set yrange [1.8:5.6]
+set key top left
+set arrow 1 from graph 0, first 1.61/0.3 to graph 1, first 1.61/0.3 nohead dt 3 lc rgb '#777777'
+set label 1 'right wall, L* = 5.37' at graph 0.62, first 1.61/0.3 + 0.1 tc rgb '#555555'
+do for [fmt in "png svg"] {
+  eval terminal(fmt, 760, 500)
+  set output out.'.'.fmt
+  plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"L_star" with lines lt word(orders, i) + 0 \
+         title 'q = '.word(orders, i), \
+       ref.'/surge_front.csv' using "T_star":"L_star" with points @exp1 title 'experiment (Lobovský et al. 2014)'
+  unset output
+}

@@ -1,0 +1,36 @@
+# Fig. 5 (a)-(d) of the paper: water levels H* at the gauges H1-H4 against T*, each order, both experimental series.
+# gnuplot -e "dir='reports/figures'; runs='DIR1 DIR2 DIR3'; orders='1 2 3'; ref='reference_data/lobovsky2014_h300'; out='fig5'" fig5_gauges.gp
+load dir.'/style.gp'
+gauges = 'H1 H2 H3 H4'
+positions = '0.300 0.865 1.114 1.3625'
+# End of the pre-reflection window of each gauge (validated before it, reported after it).
+window_end = '6.0 6.0 6.0 5.5'
+do for [fmt in "png svg"] {
+  eval terminal(fmt, 1100, 780)
+  set output out.'.'.fmt
+  set multiplot layout 2,2 margins 0.07,0.98,0.08,0.95 spacing 0.08,0.12
+  do for [g=1:4] {
+    gauge = word(gauges, g)
+    set title sprintf('(%s) gauge %s, x = %s m', word('a b c d', g), gauge, word(positions, g))
+    set xlabel 'T* = t (g/h_0)^{1/2}'
+    set ylabel sprintf('H*_%d = h_%d/h_0', g, g)
+    set xrange [0:8]
+    set yrange [0:(g == 1 ? 1.1 : 0.9)]
+    set object 1 rect from word(window_end, g) + 0, graph 0 to 8, graph 1 fc rgb '#efefef' fs solid 1.0 noborder behind
+    if (g == 1) { set key top right font ',9' } else { set key top left font ',9' }
+    exp01 = ref.'/water_level_'.gauge.'_etsin01.csv'
+    exp02 = ref.'/water_level_'.gauge.'_etsin02.csv'
+    if (g == 1) {
+      plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+             title 'q = '.word(orders, i), \
+           exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01'
+    } else {
+      plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+             title 'q = '.word(orders, i), \
+           exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01', \
+           exp02 using "T_star":"H_star" every 3 with points @exp2 title 'ETSIN 02'
+    }
+  }
+  unset multiplot
+  unset output
+}

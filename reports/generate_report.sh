@@ -1,0 +1,211 @@
+#!/usr/bin/env bash
+# Builds the solver, runs the validation cases (reusing fresh outputs), and writes the validation report.
+#
+# Usage: reports/generate_report.sh [--quick] [--out DIR] [--jobs N] [--build DIR] [--no-build] [--convergence DIR]
+#   --quick        Δ = 0.04 m only, short benchmark: about a minute on an idle 2-core machine
+#   --out          output folder (default: report/ at the repository root)
+#   --jobs         cases run at once, one thread each (default 2, the machine's cores)
+#   --build        build tree (default build/release, configured by `cmake --preset release`)
+#   --no-build     use the binaries already in the build tree (the ctest fixture of label `report`)
+#   --convergence  folder of the convergence tables (default BUILD/verification/runs/convergence,
+#                  written by `ctest -L convergence`; the report says "not yet measured" without it)
+# The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, five sensitivity variants (q = 2,
+# Δ = 0.02 m) and the cost benchmark: about 15 minutes on 2 cores. A case is re-run only if its
+# inputs or the solver binary changed since its last completed run (a stamp in each run folder).
+# Writes OUT/index.html, OUT/report.md, OUT/metrics.json, OUT/figures/, OUT/runs/, OUT/bench/, OUT/validation/.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out="$root/report"
+quick=0
+jobs=2
+build=""
+no_build=0
+convergence=""
+args_given="$*"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --out) out=$2; shift ;;
+    --jobs) jobs=$2; shift ;;
+    --build) build=$2; shift ;;
+    --no-build) no_build=1 ;;
+    --convergence) convergence=$2; shift ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "generate_report.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
+  esac
+  shift
+done
+# Stop before anything long if the figures cannot be drawn.
+if ! command -v gnuplot >/dev/null 2>&1; then
+  echo "error: gnuplot is needed for the figures: install it with 'sudo apt-get install gnuplot-nox' (or run bash ci/install_deps.sh)" >&2
+  exit 1
+fi
+start_epoch=$(date +%s)
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+cd "$root"
+log() { printf '[report %s] %s\n' "$(date +%H:%M:%S)" "$*" >&2; }
+
+default_build=0
+if [ -z "$build" ]; then build="$root/build/release"; default_build=1; fi
+build=$(mkdir -p "$build" && cd "$build" && pwd)
+targets=(wcbsmpm wcbsmpm-validate wcbsmpm-report)
+if [ $no_build = 0 ]; then
+  log "building ${targets[*]} in $build"
+  if [ $default_build = 1 ]; then
+    cmake --preset release >/dev/null
+  elif [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  fi
+  cmake --build "$build" --parallel "$jobs" --target "${targets[@]}" >/dev/null
+fi
+bin="$build/solver/wcbsmpm"
+validate="$build/reports/wcbsmpm-validate"
+report="$build/reports/wcbsmpm-report"
+for exe in "$bin" "$validate" "$report"; do
+  [ -x "$exe" ] || { echo "error: $exe not found: build the tree first (or drop --no-build)" >&2; exit 1; }
+done
+[ -n "$convergence" ] || convergence="$build/verification/runs/convergence"
+solver_hash=$(sha256sum "$bin" | cut -c1-16)
+
+case_2d=verification/cases/dambreak_lobovsky_h300.toml
+# Every run: one thread (jobs run side by side), no periodic VTU output (the Fig. 6 snapshots are
+# the case's output.snapshot_times, written as CSV too).
+common_sets="output.vtu_dt=0"
+# NAME|CASE|--set arguments (space-separated key=value)
+runs=()
+if [ $quick = 1 ]; then cells="0.04"; else cells="0.04 0.02 0.01"; fi
+for cell in $cells; do
+  for q in 1 2 3; do runs+=("dambreak_q${q}_d${cell}|$case_2d|basis.order=$q domain.cell=$cell"); done
+done
+if [ $quick = 0 ]; then
+  runs+=("sensitivity_gate_instant|$case_2d|gate.speed=0.0")
+  runs+=("sensitivity_gate_3.46|$case_2d|gate.speed=3.46")
+  runs+=("sensitivity_c50|$case_2d|fluid.c=50.0")
+  runs+=("sensitivity_c200|$case_2d|fluid.c=200.0 time.dt=5.0e-6")
+  runs+=("sensitivity_cfl|verification/cases/dambreak_lobovsky_h300_cfl.toml|")
+fi
+
+# run_case NAME CASE SETS: runs into $out/runs/NAME unless its stamp is current.
+run_case() {
+  local name=$1 file=$2 sets="$3 $common_sets" dir="$out/runs/$1" args=()
+  for s in $sets; do args+=(--set "$s"); done
+  local stamp
+  stamp=$( { echo "$solver_hash"; sha256sum "$file"; echo "$sets"; } | sha256sum | cut -c1-32)
+  if [ -f "$dir/stamp" ] && [ "$(cat "$dir/stamp")" = "$stamp" ] && grep -q '"status": "completed"' "$dir/manifest.json" 2>/dev/null; then
+    log "reuse  $name (inputs and solver unchanged)"
+    return 0
+  fi
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  date +%s > "$dir/start_epoch"
+  sha256sum "$file" | cut -d' ' -f1 > "$dir/case_sha256.txt"
+  echo "$sets" > "$dir/sets.txt"
+  log "run    $name"
+  if "$bin" run "$file" --out "$dir" --quiet --threads 1 "${args[@]}" 2> "$dir/stderr.txt"; then
+    echo "$stamp" > "$dir/stamp"
+    log "done   $name ($(grep -o '"ms_per_step": [0-9.e-]*' "$dir/manifest.json" | cut -d' ' -f2) ms/step, $(( $(date +%s) - $(cat "$dir/start_epoch") )) s)"
+  else
+    log "FAILED $name: $(tail -1 "$dir/stderr.txt")"
+  fi
+}
+
+# progress: one line every 10 s while cases run — each running case's simulated time and ETA.
+progress() {
+  local total=$1 end_s=$2
+  while sleep 10; do
+    local line="" done_n=0 now
+    now=$(date +%s)
+    for r in "${runs[@]}"; do
+      local name=${r%%|*} dir="$out/runs/${r%%|*}"
+      if [ -f "$dir/stamp" ]; then done_n=$((done_n + 1)); continue; fi
+      [ -f "$dir/probes.csv.part" ] && [ -f "$dir/start_epoch" ] || continue
+      local t
+      t=$(tail -n 1 "$dir/probes.csv.part" | cut -d, -f1)
+      line+=$(awk -v n="$name" -v t="$t" -v e="$end_s" -v s="$(cat "$dir/start_epoch")" -v now="$now" \
+        'BEGIN { if (t + 0 <= 0) { printf " %s starting;", n; exit }
+                 f = t / e; el = now - s; printf " %s %.0f%% (ETA %.0f s);", n, 100 * f, el * (1 - f) / f }' 2>/dev/null || true)
+    done
+    log "cases ${done_n}/${total} done;${line:- waiting}"
+  done
+}
+
+export -f run_case log
+export out bin solver_hash common_sets
+end_s=$(awk -F= '/^\[time\]/ { s = 1 } s && $1 ~ /^end *$/ { gsub(/ /, "", $2); print $2; exit }' "$case_2d")
+log "${#runs[@]} cases, $jobs at a time, into $out/runs (each simulates ${end_s} s)"
+progress "${#runs[@]}" "$end_s" &
+progress_pid=$!
+trap 'kill "$progress_pid" 2>/dev/null || true' EXIT
+printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'IFS="|" read -r n f s <<< "{}"; run_case "$n" "$f" "$s"'
+kill "$progress_pid" 2>/dev/null || true
+wait "$progress_pid" 2>/dev/null || true
+
+log "cost benchmark (serial; run alone after the cases)"
+mkdir -p "$out/bench"
+bench_stamp=$(echo "$solver_hash $quick" | sha256sum | cut -c1-32)
+if [ -f "$out/bench/stamp" ] && [ "$(cat "$out/bench/stamp")" = "$bench_stamp" ]; then
+  log "reuse  bench"
+else
+  rm -f "$out/bench/bench.csv" "$out/bench/stamp"
+  load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+  if [ $quick = 1 ]; then bench_args=(--end 0.02 --cells 0.04); else bench_args=(--end 0.2); fi
+  "$bin" bench --out "$out/bench" --threads 1 "${bench_args[@]}" >/dev/null 2> "$out/bench/stderr.txt"
+  cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//' || echo unknown)
+  echo "$(nproc) cores ($cpu); load average before ${load_before}, after $(cut -d' ' -f1-3 /proc/loadavg) (other processes on the machine slow the timings); wcbsmpm bench ${bench_args[*]}" \
+    > "$out/bench/conditions.txt"
+  echo "$bench_stamp" > "$out/bench/stamp"
+fi
+
+log "metrics and claims"
+run_dirs=()
+for r in "${runs[@]}"; do
+  d="$out/runs/${r%%|*}"
+  [ -f "$d/manifest.json" ] && [ -f "$d/probes.csv" ] && run_dirs+=("$d")
+done
+[ ${#run_dirs[@]} -gt 0 ] || { echo "error: no completed run to report on" >&2; exit 1; }
+"$validate" "${run_dirs[@]}" --out "$out/validation" --reference reference_data --quiet
+
+log "figures"
+mkdir -p "$out/figures"
+: > "$out/figures/commands.txt"
+"$report" --out "$out" --figure-data --convergence "$convergence"
+# fig STEM SCRIPT VARS: renders reports/figures/SCRIPT into figures/STEM.{png,svg}, recording the command.
+fig() {
+  local stem=$1 script=$2 vars="dir='reports/figures'; ref='reference_data/lobovsky2014_h300'; $3; out='$out/figures/$1'"
+  printf '%s\tgnuplot -e "%s" reports/figures/%s\n' "$stem" "$vars" "$script" >> "$out/figures/commands.txt"
+  gnuplot -e "$vars" "reports/figures/$script" || log "FAILED figure $stem"
+}
+# snapshot RUN T: the snapshot CSV of run folder RUN whose first line states t = T s.
+snapshot() {
+  local f
+  for f in "$1"/snapshots/*.csv; do
+    [ -f "$f" ] && head -n 1 "$f" | grep -q "t = $2 s" && { echo "$f"; return; }
+  done
+  echo "$1/snapshots/missing_t$2.csv"
+}
+for cell in $cells; do
+  r="$out/runs/dambreak_q1_d$cell $out/runs/dambreak_q2_d$cell $out/runs/dambreak_q3_d$cell"
+  fig "fig4_front_d$cell" fig4_front.gp "runs='$r'; orders='1 2 3'"
+  fig "fig5_gauges_d$cell" fig5_gauges.gp "runs='$r'; orders='1 2 3'"
+  files=""
+  for q in 1 2 3; do for t in 0.32 0.41 0.46; do files+="$(snapshot "$out/runs/dambreak_q${q}_d$cell" $t) "; done; done
+  fig "fig6_snapshots_d$cell" fig6_snapshots.gp "files='$files'; orders='1 2 3'; times='0.32 0.41 0.46'; cell='$cell'"
+done
+[ -f "$out/bench/bench.csv" ] && fig fig7_cost fig7_cost.gp "bench='$out/bench/bench.csv'"
+if [ -f "$convergence/wave_q1_uniform_ppc2/displacement_T4.csv" ]; then
+  fig fig_convergence fig_convergence.gp "conv='$convergence'"
+else
+  log "no convergence tables in $convergence: the report says 'not yet measured' (run ctest -L convergence)"
+fi
+if [ "$(wc -l < "$out/figures/data/sensitivity.csv")" -gt 2 ]; then
+  fig fig_sensitivity fig_sensitivity.gp "data='$out/figures/data/sensitivity.csv'"
+fi
+
+log "report"
+dpkg-query -W -f='${Package} ${Version}\n' libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev \
+  libfccp-dev libgtest-dev libbenchmark-dev gnuplot-nox g++ cmake ninja-build 2>/dev/null > "$out/dependency_versions.txt" || true
+command="reports/generate_report.sh${args_given:+ $args_given}"
+"$report" --out "$out" --mode "$([ $quick = 1 ] && echo quick || echo full)" --command "$command" \
+  --convergence "$convergence" --elapsed "$(( $(date +%s) - start_epoch ))"
+log "wrote $out/index.html, $out/report.md, $out/metrics.json in $(( $(date +%s) - start_epoch )) s"

@@ -1,0 +1,21 @@
+# wcbsmpm-report: assembles OUT/index.html, OUT/report.md and OUT/metrics.json from what
+# reports/generate_report.sh left in OUT (runs, validation ledger, bench.csv, figures) and the
+# convergence tables of the build tree. Needs wcbsmpm_validation (reports/CMakeLists.txt).
+add_library(wcbsmpm_report STATIC
+  text_format.cpp
+  report_inputs.cpp
+  cost_claims.cpp
+  convergence_results.cpp
+  report_document.cpp
+  html_report.cpp
+  markdown_report.cpp)
+target_include_directories(wcbsmpm_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(wcbsmpm_report
+  PUBLIC wcbsmpm_validation nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt wcbsmpm_warnings)
+
+add_executable(wcbsmpm-report report_main.cpp)
+target_link_libraries(wcbsmpm-report PRIVATE wcbsmpm_report CLI11::CLI11 fmt::fmt wcbsmpm_warnings)
+target_compile_definitions(wcbsmpm-report PRIVATE WCBSMPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Beside wcbsmpm-validate (build/<dir>/reports/), where reports/generate_report.sh looks for both.
+set_target_properties(wcbsmpm-report PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/..)

@@ -1,0 +1,170 @@
+// Implementation of cost_claims.hpp: ratios between orders and log–log slopes against the cell count.
+#include "report/cost_claims.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace wcbsmpm::report {
+namespace {
+
+using nlohmann::json;
+namespace tol = cost_tolerance;
+
+const char* verdict_name(int v) { return v > 0 ? "PASS" : v < 0 ? "FAIL" : "INCONCLUSIVE"; }
+
+/// FAIL if any counted check fails; PASS if all counted pass (at least one); else INCONCLUSIVE.
+void finish(json& claim) {
+  bool any = false, fail = false, all_pass = true;
+  std::string summary;
+  for (const auto& k : claim["checks"]) {
+    if (!k["counts"].get<bool>()) continue;
+    any = true;
+    const std::string v = k["verdict"];
+    fail = fail || v == "FAIL";
+    all_pass = all_pass && v == "PASS";
+    summary += fmt::format("{}{}: {}", summary.empty() ? "" : "; ", k["scope"].get<std::string>(), v);
+  }
+  claim["verdict"] = !any ? "INCONCLUSIVE" : fail ? "FAIL" : all_pass ? "PASS" : "INCONCLUSIVE";
+  if (!any) summary = "no serial 3D rows in bench.csv to judge it on";
+  claim["summary"] = summary;
+}
+
+/// Rows grouped by (dim, cell key) then order, serial rows only.
+using Grid = std::map<std::pair<int, long long>, std::map<int, const BenchRow*>>;
+long long cell_key(double cell_m) { return std::llround(cell_m * 1e9); }
+
+Grid group(const std::vector<BenchRow>& rows) {
+  Grid g;
+  for (const auto& r : rows)
+    if (r.threads == tol::judged_threads) g[{r.dim, cell_key(r.cell_m)}][r.order] = &r;
+  return g;
+}
+
+/// Least-squares slope of log y against log x.
+double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    mx += std::log(x[i]) / static_cast<double>(n);
+    my += std::log(y[i]) / static_cast<double>(n);
+  }
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxx += (std::log(x[i]) - mx) * (std::log(x[i]) - mx);
+    sxy += (std::log(x[i]) - mx) * (std::log(y[i]) - my);
+  }
+  return sxy / sxx;
+}
+
+}  // namespace
+
+double bench_cells(double cell_m, double length_m, double height_m) {
+  return std::round(length_m / cell_m) * std::round(height_m / cell_m);
+}
+
+json claim_c5(const std::vector<BenchRow>& rows) {
+  json c = {{"id", "C5"},
+            {"statement", "Cost per step grows by about 1.5× per order."},
+            {"criterion",
+             fmt::format("From bench.csv (wcbsmpm bench, serial, median ms per step): at each Δ, every ratio "
+                         "ms(q+1)/ms(q) for q = 1→2 and 2→3 lies in [{:.2f}, {:.2f}] — the span of the paper's own "
+                         "Table 1 ratios (1.27–1.72). Judged on the 3D one-cell-thick rows (the paper's set-up), 2D "
+                         "reported. Judged by wcbsmpm-report (wcbsmpm-validate has no cost input).",
+                         tol::order_ratio_low, tol::order_ratio_high)},
+            {"source", "wcbsmpm-report from bench/bench.csv"},
+            {"checks", json::array()}};
+  for (const auto& [key, orders] : group(rows)) {
+    const auto [dim, ck] = key;
+    const double cell = static_cast<double>(ck) * 1e-9;
+    json k = {{"scope", fmt::format("{}D, Δ = {:g} m", dim, cell)}, {"counts", dim == tol::judged_dim}};
+    std::vector<double> ratios, paper_ratios;
+    std::string detail;
+    bool ok = true;
+    for (int q = 1; orders.count(q) && orders.count(q + 1); ++q) {
+      const double r = orders.at(q + 1)->ms_per_step / orders.at(q)->ms_per_step;
+      ratios.push_back(r);
+      const double pr = orders.at(q)->paper_ms > 0 ? orders.at(q + 1)->paper_ms / orders.at(q)->paper_ms : NAN;
+      paper_ratios.push_back(pr);
+      ok = ok && r >= tol::order_ratio_low && r <= tol::order_ratio_high;
+      detail += fmt::format("{}q{}→q{}: {:.3f}/{:.3f} ms = ×{:.2f}{}", detail.empty() ? "" : "; ", q, q + 1,
+                            orders.at(q + 1)->ms_per_step, orders.at(q)->ms_per_step, r,
+                            std::isnan(pr) ? "" : fmt::format(" (paper ×{:.2f})", pr));
+    }
+    k["verdict"] = ratios.empty() ? "INCONCLUSIVE" : verdict_name(ok ? 1 : -1);
+    k["detail"] = ratios.empty() ? "fewer than two consecutive orders measured" : detail;
+    json paper_json = json::array();
+    for (const double pr : paper_ratios) paper_json.push_back(std::isnan(pr) ? json(nullptr) : json(pr));
+    k["numbers"] = {{"ratios_q_to_q_plus_1", ratios}, {"paper_ratios", paper_json},
+                    {"band", {tol::order_ratio_low, tol::order_ratio_high}}};
+    c["checks"].push_back(std::move(k));
+  }
+  finish(c);
+  return c;
+}
+
+json claim_c6(const std::vector<BenchRow>& rows, double length_m, double height_m) {
+  json c = {{"id", "C6"},
+            {"statement",
+             "For every order, cost per step grows at the same, roughly linear, rate with the number of background "
+             "cells."},
+            {"criterion",
+             fmt::format("From bench.csv: per order, the least-squares slope p of log(ms/step) against log(cells) "
+                         "over the measured Δ (cells = round(L/Δ)·round(H/Δ)) satisfies |p − 1| ≤ {:.2f}, and the "
+                         "slopes of the orders differ by at most {:.2f} (the paper's own Table 1: p = 0.97–1.04). "
+                         "Fewer than two Δ: INCONCLUSIVE. Judged on the serial 3D rows, 2D reported.",
+                         tol::cell_slope_band, tol::cell_slope_spread)},
+            {"source", "wcbsmpm-report from bench/bench.csv"},
+            {"checks", json::array()}};
+  std::map<int, std::map<int, std::vector<const BenchRow*>>> by_dim_order;
+  for (const auto& r : rows)
+    if (r.threads == tol::judged_threads) by_dim_order[r.dim][r.order].push_back(&r);
+  for (const auto& [dim, orders] : by_dim_order) {
+    std::vector<double> slopes;
+    bool linear = true, enough = true;
+    std::string detail;
+    json numbers = json::object();
+    for (const auto& [q, list] : orders) {
+      std::vector<double> cells, ms, paper;
+      for (const BenchRow* r : list) {
+        cells.push_back(bench_cells(r->cell_m, length_m, height_m));
+        ms.push_back(r->ms_per_step);
+        if (r->paper_ms > 0) paper.push_back(r->paper_ms);
+      }
+      if (cells.size() < 2) {
+        enough = false;
+        continue;
+      }
+      const double p = loglog_slope(cells, ms);
+      const double pp = paper.size() == cells.size() ? loglog_slope(cells, paper) : NAN;
+      slopes.push_back(p);
+      linear = linear && std::abs(p - 1.0) <= tol::cell_slope_band;
+      detail += fmt::format("{}q{}: slope {:.3f} over {} Δ{}", detail.empty() ? "" : "; ", q, p, cells.size(),
+                            std::isnan(pp) ? "" : fmt::format(" (paper {:.3f})", pp));
+      numbers[fmt::format("q{}", q)] = {{"cells", cells}, {"ms_per_step", ms}, {"slope", p},
+                                         {"paper_slope", std::isnan(pp) ? json(nullptr) : json(pp)}};
+    }
+    json k = {{"scope", fmt::format("{}D", dim)}, {"counts", dim == tol::judged_dim}};
+    if (!enough || slopes.empty()) {
+      k["verdict"] = "INCONCLUSIVE";
+      k["detail"] = "needs at least two cell sizes per order (the quick report measures Δ = 0.04 m only)";
+    } else {
+      const auto [lo, hi] = std::minmax_element(slopes.begin(), slopes.end());
+      const double spread = *hi - *lo;
+      const bool same = spread <= tol::cell_slope_spread;
+      k["verdict"] = verdict_name(linear && same ? 1 : -1);
+      k["detail"] = fmt::format("{}; spread {:.3f} ({} {:.2f}); {} within 1 ± {:.2f}", detail, spread, same ? "≤" : ">",
+                                tol::cell_slope_spread, linear ? "all" : "not all", tol::cell_slope_band);
+      numbers["spread"] = spread;
+    }
+    k["numbers"] = numbers;
+    c["checks"].push_back(std::move(k));
+  }
+  finish(c);
+  return c;
+}
+
+}  // namespace wcbsmpm::report

@@ -1,0 +1,396 @@
+// Implementation of html_report.hpp: one function per section of the page.
+#include "report/html_report.hpp"
+
+#include "report/text_format.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace wcbsmpm::report {
+namespace {
+
+using nlohmann::json;
+
+const char* css = R"(
+body{font-family:"DejaVu Serif",Georgia,serif;max-width:1180px;margin:0 auto;padding:1.2em 2em 4em;color:#1a1a1a;line-height:1.45;background:#fff}
+h1{font-size:1.7em;margin-bottom:.2em}h2{border-bottom:1px solid #bbb;padding-bottom:.15em;margin-top:2.2em}
+h3{margin-top:1.6em}p.meta{color:#555;margin-top:0}
+table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.88em}
+th,td{border:1px solid #c8c8c8;padding:.25em .5em;text-align:left;vertical-align:top}
+th{background:#f0f0f0}td.n{text-align:right;font-family:"DejaVu Sans Mono",monospace;white-space:nowrap}
+.PASS{background:#d9f2d9;color:#145214;font-weight:bold}.FAIL{background:#f8d4d4;color:#8a1010;font-weight:bold}
+.INCONCLUSIVE{background:#fbefc9;color:#6b5200;font-weight:bold}.reported{color:#777}
+figure{margin:1.4em 0;padding:0}figure img{max-width:100%;border:1px solid #ddd}
+figcaption{font-size:.9em;color:#333;margin-top:.3em}code,pre{font-family:"DejaVu Sans Mono",monospace;font-size:.85em}
+pre{background:#f6f6f6;padding:.5em;overflow-x:auto;white-space:pre-wrap;word-break:break-all}
+nav a{margin-right:1em}details{margin:.3em 0}summary{cursor:pointer;color:#1b4f8a}
+ul.findings li{margin-bottom:.35em}.small{font-size:.85em;color:#555}
+)";
+
+std::string esc(const std::string& s) { return html_escape(s); }
+std::string str(const json& j) { return j.is_string() ? j.get<std::string>() : j.is_null() ? "" : j.dump(); }
+std::string badge(const std::string& verdict) { return fmt::format("<span class=\"{0}\">{0}</span>", esc(verdict)); }
+std::string td_num(const json& v, const char* spec = "{:.3f}") { return "<td class=\"n\">" + num(v, spec) + "</td>"; }
+
+std::string header(const json& d) {
+  const json& g = d["generated"];
+  std::string s = fmt::format("<h1>{}</h1>\n", esc(d["title"]));
+  s += fmt::format("<p class=\"meta\">Generated {} by <code>{}</code> ({} mode{}) into <code>{}</code>.</p>\n", esc(str(g["utc"])),
+                   esc(str(g["command"])), esc(str(g["mode"])),
+                   g["elapsed_s"].is_null() ? "" : fmt::format(", {:.0f} s from start to report", g["elapsed_s"].get<double>()),
+                   esc(str(g["output_folder"])));
+  s += "<nav><a href=\"#summary\">Summary</a><a href=\"#setup\">Set-up</a><a href=\"#claims\">Claims</a>"
+       "<a href=\"#figures\">Figures</a><a href=\"#metrics\">Metrics</a><a href=\"#tolerances\">Tolerances</a>"
+       "<a href=\"#sensitivity\">Sensitivity</a><a href=\"#convergence\">Convergence</a><a href=\"#cost\">Cost</a>"
+       "<a href=\"#manifests\">Manifests</a></nav>\n";
+  return s;
+}
+
+std::string summary(const json& d) {
+  const json& c = d["verdict_counts"];
+  std::string s = "<h2 id=\"summary\">Summary</h2>\n";
+  s += fmt::format("<p>Of the paper's seven claims, <span class=\"PASS\">{} PASS</span>, <span class=\"FAIL\">{} FAIL</span> "
+                   "and <span class=\"INCONCLUSIVE\">{} INCONCLUSIVE</span> in this implementation (details in the "
+                   "<a href=\"#claims\">claims ledger</a>).",
+                   c["PASS"].get<int>(), c["FAIL"].get<int>(), c["INCONCLUSIVE"].get<int>());
+  if (d["generated"]["mode"] == "quick")
+    s += " <strong>This is the quick report</strong> (Δ = 0.04 m only, short benchmark): the claims and tolerances "
+         "are judged at the paper's Δ = 0.02 m, so most verdicts here are INCONCLUSIVE or reported only. Run the "
+         "full report for the verdicts.";
+  s += "</p>\n<p>Where the solver and the paper or the experiment disagree, or a claim cannot be judged:</p>\n<ul class=\"findings\">\n";
+  for (const auto& f : d["findings"]) s += "<li>" + esc(f) + "</li>\n";
+  if (d["findings"].empty()) s += "<li>nothing: every claim and check holds</li>\n";
+  return s + "</ul>\n";
+}
+
+std::string setup(const json& d) {
+  const json& s = d["setup"];
+  std::string h = "<h2 id=\"setup\">Set-up and modelling choices</h2>\n";
+  if (!s.contains("case")) return h + "<p>No run of the paper's set-up was found.</p>\n";
+  const json& c = s["case"];
+  auto vec = [](const json& a) {
+    std::string t;
+    for (const auto& x : a) t += (t.empty() ? "" : " × ") + num(x, "{:g}");
+    return t;
+  };
+  std::string cells, spacing;
+  for (const auto& x : s["cells_m"]) cells += (cells.empty() ? "" : ", ") + num(x, "{:g}");
+  for (const auto& [k, v] : s["actual_spacing_x_m"].items()) spacing += (spacing.empty() ? "" : "; ") + k + " → " + num(v, "{:.5f}");
+  std::string orders;
+  for (const auto& q : s["orders"]) orders += (orders.empty() ? "" : ", ") + std::to_string(q.get<int>());
+  std::string gauges;
+  for (const auto& g : c["gauge"]) gauges += (gauges.empty() ? "" : ", ") + esc(str(g["name"])) + " x = " + num(g["x"], "{:g}") + " m";
+  const json& f = c["fluid"];
+  std::string gate = c.contains("gate") ? fmt::format("plate at x = {} m rising at {} m/s (bottom edge y = v·t){}", num(c["gate"]["x"], "{:g}"),
+                                                      num(c["gate"]["speed"], "{:g}"),
+                                                      c["gate"]["speed"].get<double>() == 0 ? ": instantaneous removal" : "")
+                                        : "no gate";
+  h += fmt::format("<p>Resolved case of run <code>{}</code> (<code>{}</code>); all runs of the paper's set-up differ only "
+                   "in the order q and Δ.</p>\n<table>\n",
+                   esc(str(s["reference_run"])), esc(str(s["case_file"])));
+  auto row = [&h](const std::string& k, const std::string& v) { h += "<tr><th>" + k + "</th><td>" + v + "</td></tr>\n"; };
+  row("dimension", fmt::format("{}D", c["dim"].get<int>()));
+  row("tank", vec(c["domain"]["size"]) + " m, free-slip walls on every face");
+  auto box = [](const json& lo, const json& hi) {
+    std::string t;
+    for (std::size_t i = 0; i < lo.size(); ++i) t += (t.empty() ? "" : " × ") + fmt::format("[{}, {}]", num(lo[i], "{:g}"), num(hi[i], "{:g}"));
+    return t;
+  };
+  auto tuple = [](const json& a) {
+    std::string t;
+    for (const auto& x : a) t += (t.empty() ? "" : ", ") + num(x, "{:g}");
+    return "(" + t + ")";
+  };
+  row("water column", box(c["block"][0]["min"], c["block"][0]["max"]) + " m, " +
+                          std::to_string(c["block"][0]["ppc"].get<int>()) + " particles per cell per axis, dry bed");
+  row("B-spline orders q run", orders);
+  row("cell size Δ (nominal, m)", cells + " — actual x spacing L/N: " + spacing);
+  row("time step Δt", num(s["time_step_s"], "{:g}") + " s fixed (paper), largest CFL number observed " + num(s["max_cfl_observed"], "{:.3f}"));
+  row("end time", num(c["time"]["end"], "{:g}") + " s (T* = " + num(s["t_star_end"], "{:.2f}") + ")");
+  row("fluid (Tait EOS, Newtonian)", fmt::format("ρ0 = {} kg/m³, c = {} m/s, γ = {}, μ = {} Pa·s, negative pressure {}", num(f["rho0"], "{:g}"),
+                                                 num(f["c"], "{:g}"), num(f["gamma"], "{:g}"), num(f["mu"], "{:g}"),
+                                                 f.value("clamp_negative_pressure", false) ? "clamped" : "not clamped"));
+  row("gravity", tuple(c["gravity"]) + " m/s²");
+  row("gate model", esc(gate));
+  row("gauges", gauges);
+  row("probe sampling", num(c["output"]["dt"], "{:g}") + " s; front gap rule " + num(c["probes"]["front_gap_cells"], "{:g}") + " cells");
+  row("empty DOFs", "m_I below " + num(c["numerics"]["mass_threshold"], "{:g}") + " × smallest particle mass");
+  h += "</table>\n<h3>Modelling choices the paper leaves open (README)</h3>\n<ul>\n";
+  for (const auto& b : s["modelling_choices"]) h += "<li>" + inline_markdown_to_html(b) + "</li>\n";
+  h += "</ul>\n<h3>Measurement rules (README)</h3>\n<ul>\n";
+  for (const auto& b : s["measurement_rules"]) h += "<li>" + inline_markdown_to_html(b) + "</li>\n";
+  return h + "</ul>\n";
+}
+
+std::string claims(const json& d) {
+  std::string s = "<h2 id=\"claims\">Claims ledger</h2>\n<p>The paper's claims (SPEC §4), each with a measured verdict. "
+                  "A claim that does not hold here is reported as such; the tolerances are not bent.</p>\n";
+  s += "<table id=\"claims-ledger\">\n<tr><th>claim</th><th>the paper says</th><th>verdict</th><th>numbers</th></tr>\n";
+  for (const auto& c : d["claims"])
+  {
+    std::string numbers;
+    for (const auto& n : c["ledger_numbers"]) numbers += "<li>" + esc(n) + "</li>";
+    s += fmt::format("<tr><td><a href=\"#{0}\">{0}</a></td><td>{1}</td><td>{2}</td><td>{3}<ul class=\"small\">{4}</ul></td></tr>\n",
+                     esc(c["id"]), esc(c["statement"]), badge(c["verdict"]), esc(c["summary"]), numbers);
+  }
+  s += "</table>\n";
+  for (const auto& c : d["claims"]) {
+    s += fmt::format("<h3 id=\"{0}\">{0} — {1}</h3>\n<p>{2}</p>\n<p><em>Criterion:</em> {3} <span class=\"small\">(judged by {4})</span></p>\n<ul>\n",
+                     esc(c["id"]), badge(c["verdict"]), esc(c["statement"]), esc(c["criterion"]), esc(str(c.value("source", json("")))));
+    for (const auto& k : c["checks"])
+      s += fmt::format("<li>{} — {}{}: {}</li>\n", esc(k["scope"]), badge(k["verdict"]),
+                       k["counts"].get<bool>() ? "" : " <span class=\"reported\">(reported only)</span>", esc(k["detail"]));
+    s += "</ul>\n";
+  }
+  const json& lit = d["literature_claims"];
+  s += "<h3 id=\"literature\">Claims of the MPM literature (convergence suite)</h3>\n";
+  if (!lit.is_array()) {
+    s += "<p>Not yet measured (run <code>ctest -L convergence</code>).</p>\n";
+  } else {
+    s += "<table id=\"literature-claims\">\n<tr><th>claim</th><th>statement</th><th>verdict</th><th>numbers</th></tr>\n";
+    for (const auto& c : lit)
+      s += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", esc(c["id"]), esc(c["statement"]),
+                       badge(c["verdict"]), esc(c["summary"]));
+    s += "</table>\n";
+  }
+  return s;
+}
+
+std::string figure_html(const json& f) {
+  std::string s = fmt::format("<figure id=\"{}\">\n", esc(f["stem"]));
+  if (!f["png"].is_null()) {
+    const std::string img = fmt::format("<img src=\"{}\" alt=\"{}\">", esc(f["png"]), esc(f["title"]));
+    s += f["svg"].is_null() ? img : fmt::format("<a href=\"{}\">{}</a>", esc(f["svg"]), img);
+  }
+  s += fmt::format("<figcaption><strong>{}.</strong> {}", esc(f["title"]), esc(f["caption"]));
+  if (!f["svg"].is_null()) s += fmt::format(" <a href=\"{}\">SVG</a>", esc(f["svg"]));
+  s += "</figcaption>\n";
+  if (!f["command"].is_null())
+    s += "<details><summary>reproduce this figure</summary><pre>" + esc(f["command"]) + "</pre></details>\n";
+  return s + "</figure>\n";
+}
+
+std::string figures(const json& d, const std::string& prefix, const std::string& heading, const std::string& id) {
+  std::string s;
+  for (const auto& f : d["figures"])
+    if (f["stem"].get<std::string>().rfind(prefix, 0) == 0) s += figure_html(f);
+  if (s.empty()) return "";
+  return (heading.empty() ? "" : fmt::format("<h3 id=\"{}\">{}</h3>\n", id, heading)) + s;
+}
+
+/// "a / b" of a gauge's series map field.
+std::string pair(const json& by_series, const char* field = nullptr, const char* spec = "{:.3f}") {
+  std::string s;
+  for (const char* series : {"etsin01", "etsin02"})
+    if (by_series.contains(series))
+      s += (s.empty() ? "" : " / ") + num(field ? by_series[series][field] : by_series[series], spec);
+  return s.empty() ? "—" : s;
+}
+
+std::string metrics(const json& d) {
+  const json& runs = d["validation"]["runs"];
+  const json& ex = d["validation"]["experiment"];
+  const json& def = d["validation"]["definitions"];
+  std::string s = "<h2 id=\"metrics\">Metrics against the experiment</h2>\n";
+  s += "<p>Differences are model − experiment at the experiment's own samples (model interpolated linearly), over "
+       "named windows of T*: front L* on [0, 2.42] (the span of the digitised front; early third [0, 0.81], late "
+       "third [1.61, 2.42]); water levels H* on the pre-reflection windows (H1–H3 [0, 6], H4 [0, 5.5], before the "
+       "wave reflected from the right wall returns) and on the whole run [0, 8]. Gauge values are against ETSIN 01 / "
+       "ETSIN 02 (H1: 01 only).</p>\n";
+  s += "<h3>Surge front</h3>\n<table id=\"front-metrics\"><tr><th>run</th><th>L* RMS</th><th>max |ΔL*| (at T*)</th>"
+       "<th>mean ΔL* early</th><th>mean ΔL* late</th><th>arrival T* at the wall</th><th>experiment</th><th>error</th></tr>\n";
+  for (const auto& r : runs) {
+    const json& f = r["front"];
+    s += fmt::format("<tr><td>{}{}</td>{}<td class=\"n\">{} ({})</td>{}{}{}{}{}</tr>\n", esc(r["label"]),
+                     r["status"] == "completed" ? "" : " (" + esc(r["status"]) + ")", td_num(f["window"]["rms"], "{:.4f}"),
+                     num(f["window"]["max_abs"], "{:.3f}"), num(f["window"]["t_star_of_max"], "{:.2f}"),
+                     td_num(f["early"]["mean"], "{:+.4f}"), td_num(f["late"]["mean"], "{:+.4f}"), td_num(f["arrival_t_star"]),
+                     td_num(f["arrival_experiment_t_star"]), td_num(f["arrival_error"], "{:+.3f}"));
+  }
+  s += "</table>\n<h3>Water levels</h3>\n<table id=\"gauge-metrics\"><tr><th rowspan=\"2\">run</th><th colspan=\"4\">H* RMS, "
+       "pre-reflection window (01 / 02)</th><th rowspan=\"2\">gauge score</th><th colspan=\"4\">H* RMS on [0, 8] (01 / 02)</th></tr>\n<tr>";
+  for (int k = 0; k < 2; ++k)
+    for (const char* g : {"H1", "H2", "H3", "H4"}) s += fmt::format("<th>{}</th>", g), (void)k;
+  s += "</tr>\n";
+  for (const auto& r : runs) {
+    s += "<tr><td>" + esc(r["label"]) + "</td>";
+    for (const char* g : {"H1", "H2", "H3", "H4"})
+      s += "<td class=\"n\">" + (r["gauges"].contains(g) ? pair(r["gauges"][g]["pre_reflection"], "rms") : "—") + "</td>";
+    s += td_num(r["gauge_score"], "{:.4f}");
+    for (const char* g : {"H1", "H2", "H3", "H4"})
+      s += "<td class=\"n\">" + (r["gauges"].contains(g) ? pair(r["gauges"][g]["whole"], "rms") : "—") + "</td>";
+    s += "</tr>\n";
+  }
+  s += "</table>\n<h3>Arrival times and smoothness</h3>\n<table id=\"arrival-metrics\"><tr><th>run</th><th>water at H2</th>"
+       "<th>H3</th><th>H4</th><th>reflected wave at H3</th><th>at H4</th><th>TV per T*: H1</th><th>H2</th><th>H3</th><th>H4</th></tr>\n";
+  // The experiment's own row first (from the first run: the experimental values are the same for every run).
+  if (!runs.empty()) {
+    const json& g = runs[0]["gauges"];
+    auto gp = [&g](const char* name, const char* field) { return g.contains(name) ? pair(g[name][field]) : std::string("—"); };
+    s += "<tr><td><em>experiment 01 / 02</em></td>";
+    for (const char* n : {"H2", "H3", "H4"}) s += "<td class=\"n\">" + gp(n, "water_arrival_experiment_t_star") + "</td>";
+    for (const char* n : {"H3", "H4"}) s += "<td class=\"n\">" + gp(n, "reflected_arrival_experiment_t_star") + "</td>";
+    for (const char* n : {"H1", "H2", "H3", "H4"}) s += "<td class=\"n\">" + gp(n, "tv_per_t_star_whole_experiment") + "</td>";
+    s += "</tr>\n";
+  }
+  for (const auto& r : runs) {
+    const json& g = r["gauges"];
+    auto gv = [&g](const char* name, const char* field, const char* spec) {
+      return "<td class=\"n\">" + (g.contains(name) ? num(g[name][field], spec) : std::string("—")) + "</td>";
+    };
+    s += "<tr><td>" + esc(r["label"]) + "</td>";
+    for (const char* n : {"H2", "H3", "H4"}) s += gv(n, "water_arrival_t_star", "{:.3f}");
+    for (const char* n : {"H3", "H4"}) s += gv(n, "reflected_arrival_t_star", "{:.3f}");
+    for (const char* n : {"H1", "H2", "H3", "H4"}) s += gv(n, "tv_per_t_star_whole", "{:.3f}");
+    s += "</tr>\n";
+  }
+  s += fmt::format("</table>\n<p class=\"small\">Water arrival: first T* with H* &gt; {}. Reflected wave: first T* ≥ {} at which H* "
+                   "rises {} above its running minimum and stays there {} T*. TV: total variation of H* per unit T* on [0, 8], "
+                   "resampled on the experiment's 300 Hz grid (the saw-tooth measure of C4).</p>\n",
+                   num(def["water_arrival_level_h_star"], "{:g}"), num(def["reflection_rule"]["search_from_t_star"], "{:g}"),
+                   num(def["reflection_rule"]["rise_h_star"], "{:g}"), num(def["reflection_rule"]["hold_t_star"], "{:g}"));
+  // The yardstick.
+  const json& a = ex["front_arrival"];
+  s += "<h3 id=\"yardstick\">Experimental scatter: the yardstick of “agrees”</h3>\n";
+  s += fmt::format("<p>Front arrival at the right wall (L* = {}): the digitised front ends at T* = 2.42, before the wall, so "
+                   "its arrival is a line fit over T* ≥ {} ({} points, L* = {} + {}·T*) extrapolated: <strong>T* = {}</strong> "
+                   "(fit from T* ≥ 2.2: {}; from T* ≥ 1.0: {}).</p>\n",
+                   num(a["wall_l_star"], "{:.4f}"), num(a["fit_from_t_star"], "{:g}"), str(a["fit_points"]), num(a["fit_intercept"]),
+                   num(a["fit_slope"], "{:.4f}"), num(a["t_star"]), num(a["t_star_if_fit_from_2_2"]), num(a["t_star_if_fit_from_1_0"]));
+  s += "<table id=\"scatter\"><tr><th>gauge</th><th>ETSIN 01 − 02 RMS, pre-reflection</th><th>max</th><th>RMS on [0, 8]</th>"
+       "<th>max</th><th>water arrival 01 / 02</th><th>reflected arrival 01 / 02</th><th>TV per T* 01 / 02</th></tr>\n";
+  for (const auto& [g, sc] : ex["scatter_etsin01_minus_etsin02"].items())
+    s += fmt::format("<tr><td>{}</td>{}{}{}{}<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td></tr>\n", esc(g),
+                     td_num(sc["pre_reflection"]["rms"], "{:.4f}"), td_num(sc["pre_reflection"]["max_abs"], "{:.4f}"),
+                     td_num(sc["whole"]["rms"], "{:.4f}"), td_num(sc["whole"]["max_abs"], "{:.4f}"), pair(sc["water_arrival_t_star"]),
+                     pair(sc["reflected_arrival_t_star"]), pair(sc["tv_per_t_star_whole"]));
+  return s + "</table>\n";
+}
+
+std::string tolerances(const json& d) {
+  std::string s = "<h2 id=\"tolerances\">Tolerance checks</h2>\n";
+  s += fmt::format("<p>The checks of <code>ctest -L validation</code> (bounds in <code>reports/validation/tolerances.hpp</code>: "
+                   "experimental scatter plus a stated modelling allowance), applied to every run of the paper's set-up. They are "
+                   "judged at Δ = {:g} m, where they were calibrated; at other Δ they are reported only.</p>\n",
+                   d["tolerance_checks_judged_cell_m"].get<double>());
+  s += "<table id=\"tolerance-checks\"><tr><th>run</th><th>check</th><th>value</th><th>bound</th><th>verdict</th><th>rationale of the bound</th></tr>\n";
+  for (const auto& t : d["tolerance_checks"]) {
+    const std::string rel = t["relation"] == "abs<=" ? "|·| ≤" : t["relation"] == "<=" ? "≤" : "<";
+    s += fmt::format("<tr><td>{}</td><td>{}</td>{}<td class=\"n\">{} {}</td><td>{}{}</td><td class=\"small\">{}</td></tr>\n",
+                     esc(t["run"]), esc(t["check"]), td_num(t["value"], "{:.4f}"), rel, num(t["bound"], "{:g}"), badge(t["verdict"]),
+                     t["judged"].get<bool>() ? "" : " <span class=\"reported\">(reported)</span>", esc(t["rationale"]));
+  }
+  return s + "</table>\n";
+}
+
+std::string sensitivity(const json& d) {
+  std::string s = "<h2 id=\"sensitivity\">Sensitivity to the modelling choices</h2>\n";
+  if (d["sensitivity"].empty())
+    return s + "<p>Not run in this mode (the full report runs the gate, sound-speed and time-step variants at Δ = 0.02 m, q = 2).</p>\n";
+  s += "<p>One change at a time from the paper set-up; the paper does not state these choices (gate model) or fixes them "
+       "by a rule of thumb (c, Δt).</p>\n<table id=\"sensitivity-table\"><tr><th>run</th><th>variant</th><th>front L* RMS</th><th>change</th>"
+       "<th>arrival error</th><th>gauge score</th><th>change</th><th>ms/step</th></tr>\n";
+  for (const auto& r : d["sensitivity"])
+    s += fmt::format("<tr><td>{}</td><td>{}</td>{}{}{}{}{}{}</tr>\n", esc(r["label"]), esc(r["description"]), td_num(r["front_rms"], "{:.4f}"),
+                     td_num(r.value("front_rms_change", json(nullptr)), "{:+.4f}"), td_num(r["arrival_error"], "{:+.3f}"),
+                     td_num(r["gauge_score"], "{:.4f}"), td_num(r.value("gauge_score_change", json(nullptr)), "{:+.4f}"),
+                     td_num(r["ms_per_step"], "{:.3f}"));
+  s += "</table>\n";
+  return s + figures(d, "fig_sensitivity", "", "");
+}
+
+std::string convergence(const json& d) {
+  const json& c = d["convergence"];
+  std::string s = "<h2 id=\"convergence\">Convergence on problems with exact solutions</h2>\n";
+  if (c["tables"].empty())
+    return s + fmt::format("<p><strong>Not yet measured</strong> (run <code>ctest -L convergence</code>; looked in <code>{}</code>).</p>\n",
+                           esc(str(c["folder"])));
+  s += fmt::format("<p>Tables of <code>ctest -L convergence</code> (from <code>{}</code>): error per level with the pairwise "
+                   "observed order in brackets; last row: least-squares order over the finest levels.</p>\n",
+                   esc(str(c["folder"])));
+  for (const auto& u : c["unreadable"]) s += "<p class=\"small\">Not read: " + esc(str(u)) + "</p>\n";
+  s += figures(d, "fig_convergence", "", "");
+  std::map<std::string, std::vector<const json*>> by_study;
+  for (const auto& t : c["tables"]) by_study[t["study"]].push_back(&t);
+  for (const auto& [study, tables] : by_study) {
+    s += fmt::format("<details><summary>{}</summary>\n<p class=\"small\">{}</p>\n<table class=\"convergence\"><tr><th>h (m)</th>", esc(study),
+                     tables.front()->at("comments").empty() ? "" : esc(str(tables.front()->at("comments")[1])));
+    for (const json* t : tables) s += "<th>" + esc((*t)["quantity"]) + "</th>";
+    s += "</tr>\n";
+    const std::size_t n = tables.front()->at("h").size();
+    for (std::size_t i = 0; i < n; ++i) {
+      s += "<tr>" + td_num(tables.front()->at("h")[i], "{:.5g}");
+      for (const json* t : tables) {
+        const bool has = i < (*t)["error"].size();
+        s += "<td class=\"n\">" + (has ? num((*t)["error"][i], "{:.3e}") : "—") +
+             (has && i > 0 ? " (" + num((*t)["pairwise_order"][i], "{:.2f}") + ")" : "") + "</td>";
+      }
+      s += "</tr>\n";
+    }
+    s += "<tr><th>order</th>";
+    for (const json* t : tables) s += "<td class=\"n\"><strong>" + num((*t)["order"], "{:.2f}") + "</strong></td>";
+    s += "</tr>\n</table>\n</details>\n";
+  }
+  return s;
+}
+
+std::string cost(const json& d) {
+  const json& c = d["cost"];
+  std::string s = "<h2 id=\"cost\">Cost against the paper's Table 1</h2>\n";
+  if (c["rows"].empty()) return s + "<p>Not measured (no bench/bench.csv).</p>\n";
+  s += fmt::format("<p><code>wcbsmpm bench</code>: median wall-clock ms per step of the dam break per configuration. The paper: {}. "
+                   "Ratio = paper ÷ this code. Conditions: {}</p>\n",
+                   esc(str(c["paper_machine"])), esc(str(c["conditions"]).empty() ? "not recorded" : str(c["conditions"])));
+  s += "<table id=\"cost-table\"><tr><th>dim</th><th>Δ (m)</th><th>cells</th><th>particles</th><th>q</th><th>threads</th><th>steps</th>"
+       "<th>ms/step (median)</th><th>ms/step (mean)</th><th>paper ms/step</th><th>paper ÷ this</th></tr>\n";
+  for (const auto& r : c["rows"])
+    s += fmt::format("<tr><td>{}D</td>{}{}{}<td>{}</td><td>{}</td>{}{}{}{}{}</tr>\n", r["dim"].get<int>(), td_num(r["cell_m"], "{:g}"),
+                     td_num(r["cells"], "{:.0f}"), td_num(r["n_particles"], "{:.0f}"), r["order"].get<int>(), r["threads"].get<int>(),
+                     td_num(r["steps"], "{:.0f}"), td_num(r["ms_per_step"], "{:.4f}"), td_num(r["ms_per_step_mean"], "{:.4f}"),
+                     td_num(r["paper_ms"], "{:.3f}"), td_num(r["paper_over_this"], "{:.1f}"));
+  s += "</table>\n";
+  return s + figures(d, "fig7_cost", "", "");
+}
+
+std::string manifests(const json& d) {
+  std::string s = "<h2 id=\"manifests\">Run manifests and reproduction</h2>\n";
+  s += fmt::format("<p>Reproduce everything with <code>{}</code> from the repository root; each figure's own gnuplot command is "
+                   "under it. Run folders are in <code>runs/</code> beside this page (probes.csv, manifest.json, snapshots).</p>\n",
+                   esc(str(d["generated"]["command"])));
+  s += "<table id=\"manifests-table\"><tr><th>run</th><th>status</th><th>git</th><th>compiler, flags</th><th>case file (sha256)</th>"
+       "<th>overrides</th><th>started (UTC)</th><th>threads</th><th>particles</th><th>steps</th><th>ms/step</th><th>wall (s)</th></tr>\n";
+  for (const auto& m : d["manifests"])
+    s += fmt::format("<tr><td>{}</td><td>{}</td><td><code>{}</code></td><td>{} <code>{}</code></td><td><code>{}</code><br><code class=\"small\">{}</code></td>"
+                     "<td><code>{}</code></td><td>{}</td>{}{}{}{}{}</tr>\n",
+                     esc(m["run"]), esc(str(m["status"])), esc(str(m.value("git_hash", json("")))), esc(str(m.value("compiler", json("")))),
+                     esc(str(m.value("flags", json("")))), esc(str(m.value("case_file", json("")))), esc(str(m["case_sha256"])),
+                     esc(str(m["sets"])), esc(str(m.value("started_utc", json("")))), td_num(m.value("threads", json(nullptr)), "{:.0f}"),
+                     td_num(m.value("n_particles", json(nullptr)), "{:.0f}"), td_num(m.value("n_steps", json(nullptr)), "{:.0f}"),
+                     td_num(m.value("ms_per_step", json(nullptr)), "{:.4f}"), td_num(m.value("wall_time_s", json(nullptr)), "{:.1f}"));
+  s += "</table>\n<h3>Dependency versions</h3>\n<table id=\"dependencies\"><tr><th>package</th><th>version</th></tr>\n";
+  for (const auto& [p, v] : d["dependency_versions"].items())
+    s += fmt::format("<tr><td>{}</td><td><code>{}</code></td></tr>\n", esc(p), esc(str(v)));
+  s += "</table>\n<p class=\"small\">Every number on this page is in <a href=\"metrics.json\">metrics.json</a>; the short version is "
+       "<a href=\"report.md\">report.md</a>; the validation ledger of <code>wcbsmpm-validate</code> is in "
+       "<a href=\"validation/claims.md\">validation/claims.md</a>.</p>\n";
+  return s;
+}
+
+}  // namespace
+
+std::string render_html(const json& d) {
+  std::string s = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  s += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", esc(d["title"]), css);
+  s += header(d) + summary(d) + setup(d) + claims(d);
+  s += "<h2 id=\"figures\">Figures</h2>\n<p>PNG on the page; click a figure for its SVG.</p>\n";
+  s += figures(d, "fig4", "Surge front (the paper's Fig. 4)", "fig4");
+  s += figures(d, "fig5", "Water levels (the paper's Fig. 5)", "fig5");
+  s += figures(d, "fig6", "Velocity snapshots (the paper's Fig. 6)", "fig6");
+  s += metrics(d) + tolerances(d) + sensitivity(d) + convergence(d) + cost(d) + manifests(d);
+  return s + "</body>\n</html>\n";
+}
+
+}  // namespace wcbsmpm::report

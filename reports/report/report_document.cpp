@@ -1,0 +1,488 @@
+// Implementation of report_document.hpp: gathers the inputs into the report's JSON document.
+#include "report/report_document.hpp"
+
+#include "report/cost_claims.hpp"
+#include "report/text_format.hpp"
+#include "validation/tolerances.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+
+namespace wcbsmpm::report {
+namespace {
+
+using nlohmann::json;
+namespace tol = validation::tolerance;
+
+/// The Δ at which wcbsmpm-validate's tolerances were calibrated and the ctest label judges them.
+constexpr double judged_cell_m = 0.02;
+
+bool same_cell(double a, double b) { return std::abs(a - b) < 1e-9; }
+
+/// The manifest of the run folder whose path ends in folder (validation metrics store the path as given).
+const RunRecord* run_record(const ReportInputs& in, const std::string& folder) {
+  const std::string name = fs::path(folder).filename().string();
+  for (const auto& r : in.runs)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+/// What differs from the paper set-up, in words, from the validation "settings" of a run.
+std::string describe_variant(const json& s) {
+  std::vector<std::string> parts;
+  if (s["gate"].is_null()) parts.push_back("no gate");
+  else if (s["gate"].get<double>() == 0.0) parts.push_back("gate removed instantaneously");
+  else if (s["gate"].get<double>() != 2.0) parts.push_back(fmt::format("gate lifted at {:g} m/s", s["gate"].get<double>()));
+  if (s["sound_speed_m_per_s"].get<double>() != 100.0)
+    parts.push_back(fmt::format("c = {:g} m/s", s["sound_speed_m_per_s"].get<double>()));
+  if (!s["cfl"].is_null()) parts.push_back(fmt::format("CFL-controlled Δt, C = {:g}", s["cfl"].get<double>()));
+  else if (!s["fixed_dt_s"].is_null() && s["fixed_dt_s"].get<double>() != 1e-5)
+    parts.push_back(fmt::format("Δt = {:g} s", s["fixed_dt_s"].get<double>()));
+  if (s["particles_per_cell"].get<int>() != 2) parts.push_back(fmt::format("{} particles per cell per axis", s["particles_per_cell"].get<int>()));
+  if (s["clamp_negative_pressure"].get<bool>()) parts.push_back("negative pressure clamped");
+  std::string text;
+  for (const auto& p : parts) text += (text.empty() ? "" : ", ") + p;
+  return text.empty() ? "paper set-up" : text;
+}
+
+// ---- set-up ---------------------------------------------------------------------------------------
+
+json setup_section(const ReportInputs& in) {
+  const json& vruns = in.validation_metrics["runs"];
+  // The reference run for the case values: a paper-set-up run, q = 2 if there is one.
+  const json* ref = nullptr;
+  for (const auto& r : vruns)
+    if (r["paper_setup"].get<bool>() && (ref == nullptr || r["settings"]["order"].get<int>() == 2)) ref = &r;
+  json s = json::object();
+  std::vector<double> cells;
+  std::vector<int> orders;
+  json spacing = json::object();
+  for (const auto& r : vruns) {
+    if (!r["paper_setup"].get<bool>()) continue;
+    const double c = r["settings"]["cell_m"];
+    if (std::none_of(cells.begin(), cells.end(), [c](double x) { return same_cell(x, c); })) cells.push_back(c);
+    const int q = r["settings"]["order"];
+    if (std::find(orders.begin(), orders.end(), q) == orders.end()) orders.push_back(q);
+    spacing[fmt::format("{:g}", c)] = r["settings"]["spacing_x_m"];
+  }
+  std::sort(cells.rbegin(), cells.rend());
+  std::sort(orders.begin(), orders.end());
+  s["cells_m"] = cells;
+  s["orders"] = orders;
+  s["actual_spacing_x_m"] = spacing;
+  if (ref == nullptr) return s;
+  const RunRecord* rec = run_record(in, (*ref)["folder"]);
+  if (rec == nullptr || rec->manifest.is_null()) return s;
+  const json& m = rec->manifest;
+  const json& c = m["case"];
+  s["reference_run"] = rec->name;
+  s["case_file"] = m.value("case_file", "");
+  s["case"] = c;
+  s["time_step_s"] = m.value("time_step_s", json(nullptr));
+  double max_cfl = 0.0;
+  for (const auto& r : in.runs)
+    if (!r.manifest.is_null() && r.manifest.contains("max_cfl_observed"))
+      max_cfl = std::max(max_cfl, r.manifest["max_cfl_observed"].get<double>());
+  s["max_cfl_observed"] = max_cfl;
+  const double h0 = c["reference"]["h0"], g = std::abs(c["gravity"][1].get<double>());
+  s["t_star_end"] = c["time"]["end"].get<double>() * std::sqrt(g / h0);
+  s["modelling_choices"] = in.modelling_choices;
+  s["measurement_rules"] = in.measurement_rules;
+  return s;
+}
+
+// ---- claims -------------------------------------------------------------------------------------------
+
+/// The numbers of a claim for the ledger: its counted checks' details, or all of them
+/// (marked) when none counts; a summary that says so when nothing was judged.
+void add_ledger_numbers(json& claim) {
+  json numbers = json::array();
+  bool any_counted = false;
+  for (const auto& k : claim["checks"]) any_counted = any_counted || k["counts"].get<bool>();
+  std::string reported;
+  for (const auto& k : claim["checks"]) {
+    const bool counts = k["counts"].get<bool>();
+    if (any_counted && !counts) continue;
+    numbers.push_back(fmt::format("{}{}: {}", k["scope"].get<std::string>(), counts ? "" : " (reported only)",
+                                  k["detail"].get<std::string>()));
+    if (!counts) reported += fmt::format("{}{}: {}", reported.empty() ? "" : "; ", k["scope"].get<std::string>(),
+                                         k["verdict"].get<std::string>());
+  }
+  claim["ledger_numbers"] = numbers;
+  if (!any_counted && !reported.empty())
+    claim["summary"] = "not judged: no run at the Δ the criterion needs; reported only — " + reported;
+}
+
+json claims_section(const ReportInputs& in) {
+  json out = json::array();
+  const json& vc = in.validation_claims["claims"];
+  const double length = 1.61, height = 0.6;  // the shipped case's tank, used by `wcbsmpm bench`
+  for (const auto& c : vc) {
+    const std::string id = c["id"];
+    if (id == "C5" || id == "C6") {
+      if (in.bench.empty()) {
+        json copy = c;
+        copy["source"] = "wcbsmpm-validate (no bench.csv: not measured)";
+        out.push_back(copy);
+      } else {
+        out.push_back(id == "C5" ? claim_c5(in.bench) : claim_c6(in.bench, length, height));
+      }
+    } else {
+      json copy = c;
+      copy["source"] = "wcbsmpm-validate";
+      out.push_back(copy);
+    }
+  }
+  for (auto& c : out) add_ledger_numbers(c);
+  return out;
+}
+
+// ---- tolerance checks ------------------------------------------------------------------------------------
+
+struct CheckSpec {
+  std::string id, name, rationale, relation, derivation;
+  double bound;
+};
+
+json tolerance_section(const json& vruns) {
+  json rows = json::array();
+  for (std::size_t i = 0; i < vruns.size(); ++i) {
+    const json& r = vruns[i];
+    if (!r["paper_setup"].get<bool>() || r["status"] != "completed") continue;
+    const int q = r["settings"]["order"];
+    const double cell = r["settings"]["cell_m"];
+    const bool judged = same_cell(cell, judged_cell_m);
+    const std::string base = fmt::format("/runs/{}", i);
+    auto add = [&](const CheckSpec& spec, double value, const std::vector<std::string>& sources) {
+      rows.push_back({{"id", spec.id},
+                      {"check", spec.name},
+                      {"run", r["label"]},
+                      {"order", q},
+                      {"cell_m", cell},
+                      {"value", std::isfinite(value) ? json(value) : json(nullptr)},
+                      {"bound", spec.bound},
+                      {"relation", spec.relation},
+                      {"derivation", spec.derivation},
+                      {"sources", sources},
+                      {"verdict", std::isfinite(value) && check_holds(spec.relation, value, spec.bound) ? "PASS" : "FAIL"},
+                      {"judged", judged},
+                      {"rationale", spec.rationale}});
+    };
+    // Largest of a gauge quantity over gauges and series.
+    auto gauge_max = [&](const char* window, const char* field, std::vector<std::string>& sources) {
+      double m = -INFINITY;
+      for (const auto& [g, gj] : r["gauges"].items())
+        for (const auto& [series, d] : gj[window].items()) {
+          sources.push_back(fmt::format("{}/gauges/{}/{}/{}/{}", base, g, window, series, field));
+          m = std::max(m, number_or_nan(d[field]));
+        }
+      return m;
+    };
+    std::vector<std::string> src;
+    add({"gauge_pre_reflection_rms", "H* RMS, pre-reflection windows, largest over gauges and series",
+         "ETSIN 01/02 scatter 0.005–0.010 + modelling allowance 0.04 (gauge band ±½ particle, saw-tooth)", "<=", "max",
+         tol::gauge_rms_pre_reflection},
+        gauge_max("pre_reflection", "rms", src), src);
+    src.clear();
+    add({"gauge_whole_rms_sanity", "H* RMS on T* ∈ [0, 8], largest (sanity)",
+         "an early reflected bore (≤ 1.3 T*) still gives ≤ 0.20; an empty gauge gives ≥ 0.25", "<=", "max",
+         tol::sanity_gauge_rms_whole},
+        gauge_max("whole", "rms", src), src);
+    src.clear();
+    add({"gauge_whole_max_sanity", "max |ΔH*| on T* ∈ [0, 8], largest (sanity)",
+         "no reading may be off by more than the column height (H* = 1)", "<=", "max", tol::sanity_gauge_max_whole},
+        gauge_max("whole", "max_abs", src), src);
+    const std::string fr = base + "/front/window/rms", fa = base + "/front/arrival_error";
+    if (q >= 2) {
+      add({"front_rms", "L* RMS on T* ∈ [0, 2.42]",
+           "digitisation ≈ 0.01 + modelling allowance 0.09 (front read on a 1–2 particle thick tip, rigid gate)", "<=",
+           "value", tol::front_rms},
+          number_or_nan(r["front"]["window"]["rms"]), {fr});
+      add({"front_arrival", "|arrival T* at the right wall − experiment|",
+           "extrapolated experimental arrival (fit-window sensitivity ≤ 0.05) + one sample + front allowance", "abs<=",
+           "value", tol::front_arrival},
+          number_or_nan(r["front"]["arrival_error"]), {fa});
+    } else {
+      add({"front_rms_sanity_q1", "L* RMS on T* ∈ [0, 2.42] (q = 1: sanity bound)",
+           "linear MPM is known to be dissipative; 0.5 still fails a front stuck at the gate or at Ritter's speed", "<=",
+           "value", tol::sanity_front_rms},
+          number_or_nan(r["front"]["window"]["rms"]), {fr});
+      add({"front_arrival_sanity_q1", "|arrival error| (q = 1: sanity bound)",
+           "Ritter's inviscid dry-bed front arrives 0.9 T* early", "abs<=", "value", tol::sanity_front_arrival},
+          number_or_nan(r["front"]["arrival_error"]), {fa});
+    }
+    const std::string h1 = base + "/gauges/H1";
+    add({"h1_falls", "H1 falls: H*(end of window) − H*(start) < 0", "the column drains (paper's observation)", "<",
+         "difference", 0.0},
+        number_or_nan(r["gauges"]["H1"]["h_star_end"]) - number_or_nan(r["gauges"]["H1"]["h_star_start"]),
+        {h1 + "/h_star_end", h1 + "/h_star_start"});
+    const double a2 = number_or_nan(r["gauges"]["H2"]["water_arrival_t_star"]),
+                 a3 = number_or_nan(r["gauges"]["H3"]["water_arrival_t_star"]),
+                 a4 = number_or_nan(r["gauges"]["H4"]["water_arrival_t_star"]);
+    add({"arrival_order", "water reaches H2, H3, H4 in turn: max(T*₂ − T*₃, T*₃ − T*₄) < 0",
+         "the surge passes the gauges one after the other", "<", "max_consecutive_difference", 0.0},
+        std::max(a2 - a3, a3 - a4),
+        {base + "/gauges/H2/water_arrival_t_star", base + "/gauges/H3/water_arrival_t_star",
+         base + "/gauges/H4/water_arrival_t_star"});
+  }
+  return rows;
+}
+
+// ---- sensitivity -------------------------------------------------------------------------------------------
+
+json sensitivity_section(const json& vruns) {
+  json rows = json::array();
+  auto row = [](const json& r, const json* base) {
+    json j = {{"label", r["label"]},
+              {"description", describe_variant(r["settings"])},
+              {"order", r["settings"]["order"]},
+              {"cell_m", r["settings"]["cell_m"]},
+              {"status", r["status"]},
+              {"front_rms", r["front"]["window"]["rms"]},
+              {"arrival_error", r["front"]["arrival_error"]},
+              {"gauge_score", r["gauge_score"]},
+              {"ms_per_step", r["cost"]["ms_per_step"]}};
+    if (base != nullptr) {
+      j["baseline"] = (*base)["label"];
+      j["front_rms_change"] = number_or_nan(r["front"]["window"]["rms"]) - number_or_nan((*base)["front"]["window"]["rms"]);
+      j["gauge_score_change"] = number_or_nan(r["gauge_score"]) - number_or_nan((*base)["gauge_score"]);
+      for (const char* k : {"front_rms_change", "gauge_score_change"})
+        if (!std::isfinite(j[k].get<double>())) j[k] = nullptr;
+    }
+    return j;
+  };
+  std::vector<const json*> baselines;
+  for (const auto& r : vruns) {
+    if (r["paper_setup"].get<bool>()) continue;
+    const json* base = nullptr;
+    for (const auto& b : vruns)
+      if (b["paper_setup"].get<bool>() && b["settings"]["order"] == r["settings"]["order"] &&
+          same_cell(b["settings"]["cell_m"], r["settings"]["cell_m"]))
+        base = &b;
+    if (base != nullptr && std::find(baselines.begin(), baselines.end(), base) == baselines.end()) {
+      baselines.push_back(base);
+      rows.push_back(row(*base, nullptr));
+    }
+    rows.push_back(row(r, base));
+  }
+  return rows;
+}
+
+// ---- cost -------------------------------------------------------------------------------------------------------
+
+json cost_section(const ReportInputs& in) {
+  json rows = json::array();
+  for (const auto& b : in.bench)
+    rows.push_back({{"dim", b.dim},
+                    {"order", b.order},
+                    {"cell_m", b.cell_m},
+                    {"cells", bench_cells(b.cell_m, 1.61, 0.6)},
+                    {"n_particles", b.n_particles},
+                    {"n_dofs", b.n_dofs},
+                    {"threads", b.threads},
+                    {"steps", b.steps},
+                    {"ms_per_step", b.ms_per_step},
+                    {"ms_per_step_mean", b.ms_per_step_mean},
+                    {"paper_ms", b.paper_ms > 0 ? json(b.paper_ms) : json(nullptr)},
+                    {"paper_over_this", b.paper_ms > 0 ? json(b.paper_ms / b.ms_per_step) : json(nullptr)}});
+  return {{"bench_csv", in.bench.empty() ? json(nullptr) : json("bench/bench.csv")},
+          {"conditions", in.bench_conditions},
+          {"paper_table_1_ms",
+           {{"0.01", {15.802, 24.296, 36.592}}, {"0.02", {3.590, 5.890, 9.032}}, {"0.04", {0.949, 1.636, 2.070}}}},
+          {"paper_machine", "serial Intel Fortran, Xeon Gold 6226R 2.9 GHz, 3D one cell thick, 2×2×2 particles per cell"},
+          {"rows", rows}};
+}
+
+// ---- figures ------------------------------------------------------------------------------------------------
+
+json figure_entry(const ReportInputs& in, const std::string& stem) {
+  std::smatch m;
+  std::string title = stem, caption;
+  static const std::regex cell_re("_d([0-9.]+)$");
+  const std::string cell = std::regex_search(stem, m, cell_re) ? m[1].str() : "";
+  if (stem.rfind("fig4_front", 0) == 0) {
+    title = fmt::format("Fig. 4 — surge front L*(T*), Δ = {} m", cell);
+    caption = "Front position L* = L/h0 against T* = t·√(g/h0) for q = 1 (dashed), 2 (solid), 3 (dash-dot); open "
+              "circles: the experiment (Lobovský et al. 2014, one digitised series). Dotted line: the right wall.";
+  } else if (stem.rfind("fig5_gauges", 0) == 0) {
+    title = fmt::format("Fig. 5 — water levels H*(T*) at H1–H4, Δ = {} m", cell);
+    caption = "(a)–(d): H* = h/h0 at the gauges x = 0.300, 0.865, 1.114, 1.3625 m for q = 1, 2, 3; points: the two "
+              "experimental series ETSIN 01 (black circles) and ETSIN 02 (grey squares; H1 has 01 only), every third "
+              "sample. The grey band marks the window after the reflected wave returns (not validated).";
+  } else if (stem.rfind("fig6_snapshots", 0) == 0) {
+    title = fmt::format("Fig. 6 — particles coloured by speed, Δ = {} m", cell);
+    caption = "Rows: q = 1, 2, 3; columns: t = 0.32, 0.41, 0.46 s (T* = 1.83, 2.34, 2.63), the paper's instants; "
+              "one colour scale |v| (m/s) for all panels. No experimental velocity field ships, so this figure is "
+              "qualitative (claim C7).";
+  } else if (stem == "fig7_cost") {
+    title = "Fig. 7 / Table 1 — ms per step against cell size";
+    caption = "Median wall-clock ms per step of `wcbsmpm bench` (serial) for q = 1, 2, 3, 3D one cell thick (filled "
+              "circles, the paper's set-up) and 2D (squares), with the paper's Table 1 (open diamonds, serial Fortran "
+              "on a Xeon Gold 6226R). Log–log; a slope of −2 against Δ is linear in the number of cells.";
+  } else if (stem == "fig_convergence") {
+    title = "Convergence — error against Δ per order, with fitted slopes";
+    caption = "Errors of the convergence suite (ctest -L convergence) against the mesh size, log–log; lines: "
+              "least-squares fits over the three finest levels, slope p in the legend.";
+  } else if (stem == "fig_sensitivity") {
+    title = "Sensitivity — front and gauge errors of the modelling variants";
+    caption = "Front L* RMS (T* ∈ [0, 2.42]) and gauge score (mean pre-reflection H* RMS) of the paper set-up and of "
+              "each variant (one change at a time); dashed lines: the tolerances of the paper set-up.";
+  }
+  json e = {{"stem", stem}, {"title", title}, {"caption", caption}};
+  for (const char* ext : {"png", "svg"}) {
+    const fs::path p = in.out / "figures" / (stem + "." + ext);
+    e[ext] = fs::exists(p) ? json("figures/" + stem + "." + ext) : json(nullptr);
+  }
+  e["command"] = nullptr;
+  for (const auto& c : in.figure_commands)
+    if (c.stem == stem) e["command"] = c.command;
+  return e;
+}
+
+json figures_section(const ReportInputs& in) {
+  json figs = json::array();
+  for (const auto& s : in.figure_stems) figs.push_back(figure_entry(in, s));
+  // Journal order: 4, 5, 6 per Δ (coarse last), 7, convergence, sensitivity.
+  std::stable_sort(figs.begin(), figs.end(), [](const json& a, const json& b) { return a["stem"] < b["stem"]; });
+  return figs;
+}
+
+// ---- manifests ------------------------------------------------------------------------------------------------
+
+json manifests_section(const ReportInputs& in) {
+  json rows = json::array();
+  for (const auto& r : in.runs) {
+    json j = {{"run", r.name}, {"folder", "runs/" + r.name}, {"case_sha256", r.case_sha256}, {"sets", r.sets}};
+    if (r.manifest.is_null()) {
+      j["status"] = "no manifest";
+    } else {
+      const json& m = r.manifest;
+      j["status"] = m.value("status", "");
+      j["git_hash"] = m.contains("solver") ? m["solver"].value("git_hash", "") : "";
+      j["solver_version"] = m.contains("solver") ? m["solver"].value("version", "") : "";
+      j["compiler"] = m.contains("build") ? m["build"].value("compiler", "") : "";
+      j["flags"] = m.contains("build") ? m["build"].value("flags", "") : "";
+      j["build_type"] = m.contains("build") ? m["build"].value("build_type", "") : "";
+      j["case_file"] = m.value("case_file", "");
+      j["started_utc"] = m.value("started_utc", "");
+      j["finished_utc"] = m.value("finished_utc", "");
+      j["threads"] = m.value("threads", 0);
+      j["n_particles"] = m.value("n_particles", 0);
+      j["n_steps"] = m.value("n_steps", 0);
+      j["ms_per_step"] = m.value("ms_per_step", 0.0);
+      j["wall_time_s"] = m.value("wall_time_s", 0.0);
+      j["time_step_s"] = m.value("time_step_s", 0.0);
+      j["spacing_m"] = m.contains("grid") ? m["grid"].value("spacing_m", json::array()) : json::array();
+    }
+    rows.push_back(std::move(j));
+  }
+  return rows;
+}
+
+// ---- the honest summary ---------------------------------------------------------------------------------------
+
+json findings(const json& claims, const json& literature, const json& tolerance, const json& cost) {
+  json f = json::array();
+  for (const auto& c : claims) {
+    const std::string v = c["verdict"];
+    std::string numbers;
+    for (const auto& n : c["ledger_numbers"]) numbers += (numbers.empty() ? "" : "; ") + n.get<std::string>();
+    if (v == "FAIL")
+      f.push_back(fmt::format("{} does not hold here. The paper: “{}” Measured: {}", c["id"].get<std::string>(),
+                              c["statement"].get<std::string>(), numbers.empty() ? c["summary"].get<std::string>() : numbers));
+    else if (v == "INCONCLUSIVE")
+      f.push_back(fmt::format("{} could not be decided from these runs: {}", c["id"].get<std::string>(),
+                              c["summary"].get<std::string>()));
+  }
+  if (literature.is_array())
+    for (const auto& c : literature)
+      if (c["verdict"] != "PASS")
+        f.push_back(fmt::format("Literature claim {} ({}): {} — {}", c["id"].get<std::string>(),
+                                c["statement"].get<std::string>(), c["verdict"].get<std::string>(),
+                                c["summary"].get<std::string>()));
+  int reported = 0, reported_fail = 0;
+  for (const auto& t : tolerance) {
+    if (!t["judged"].get<bool>()) {
+      ++reported;
+      if (t["verdict"] == "FAIL") ++reported_fail;
+    } else if (t["verdict"] == "FAIL") {
+      f.push_back(fmt::format("Tolerance check failed — {}: {} = {}, bound {} {}", t["run"].get<std::string>(),
+                              t["check"].get<std::string>(), num(t["value"], "{:.4f}"), t["relation"].get<std::string>(),
+                              num(t["bound"], "{:g}")));
+    }
+  }
+  if (reported_fail > 0)
+    f.push_back(fmt::format("{} of the {} tolerance checks reported at Δ ≠ {:g} m (not judged: the bounds are calibrated "
+                            "at Δ = {:g} m) exceed their bounds; see the tolerance table.",
+                            reported_fail, reported, judged_cell_m, judged_cell_m));
+  double lo = INFINITY, hi = 0;
+  for (const auto& r : cost["rows"])
+    if (!r["paper_over_this"].is_null()) {
+      lo = std::min(lo, r["paper_over_this"].get<double>());
+      hi = std::max(hi, r["paper_over_this"].get<double>());
+    }
+  if (hi > 0)
+    f.push_back(fmt::format("Cost: the paper's serial Fortran times are {:.1f}× to {:.1f}× this code's serial ms per "
+                            "step (different machine, compiler and implementation: the absolute numbers are not a "
+                            "claim, only their growth with order and cells is, C5 and C6).",
+                            lo, hi));
+  return f;
+}
+
+}  // namespace
+
+bool check_holds(const std::string& relation, double value, double bound) {
+  if (relation == "<=") return value <= bound;
+  if (relation == "<") return value < bound;
+  if (relation == "abs<=") return std::abs(value) <= bound;
+  return false;
+}
+
+json build_document(const ReportInputs& in, const ConvergenceResults& convergence, const ReportContext& ctx) {
+  json d;
+  d["tool"] = "wcbsmpm-report";
+  d["title"] = report_title;
+  d["generated"] = {{"utc", ctx.generated_utc},
+                    {"mode", ctx.mode},
+                    {"command", ctx.command},
+                    {"elapsed_s", ctx.elapsed_s > 0 ? json(ctx.elapsed_s) : json(nullptr)},
+                    {"output_folder", in.out.string()}};
+  d["setup"] = setup_section(in);
+  d["claims"] = claims_section(in);
+  d["convergence"] = to_json(convergence);
+  d["literature_claims"] = convergence.literature_claims;
+  json counts = {{"PASS", 0}, {"FAIL", 0}, {"INCONCLUSIVE", 0}};
+  for (const auto& c : d["claims"]) counts[c["verdict"].get<std::string>()] = counts[c["verdict"].get<std::string>()].get<int>() + 1;
+  d["verdict_counts"] = counts;
+  d["validation"] = {{"definitions", in.validation_metrics["definitions"]},
+                     {"experiment", in.validation_metrics["experiment"]},
+                     {"runs", in.validation_metrics["runs"]}};
+  d["tolerance_checks"] = tolerance_section(in.validation_metrics["runs"]);
+  d["tolerance_checks_judged_cell_m"] = judged_cell_m;
+  d["sensitivity"] = sensitivity_section(in.validation_metrics["runs"]);
+  d["cost"] = cost_section(in);
+  d["figures"] = figures_section(in);
+  d["manifests"] = manifests_section(in);
+  json deps = json::object();
+  for (const auto& [p, v] : in.dependency_versions) deps[p] = v;
+  d["dependency_versions"] = deps;
+  d["findings"] = findings(d["claims"], d["literature_claims"], d["tolerance_checks"], d["cost"]);
+  return d;
+}
+
+std::string sensitivity_csv(const json& document) {
+  auto csv_num = [](const json& v) { return std::isfinite(number_or_nan(v)) ? fmt::format("{:.6g}", v.get<double>()) : std::string("NaN"); };
+  std::string s = "label,description,front_rms,arrival_error,gauge_score\n";
+  for (const auto& r : document["sensitivity"]) {
+    std::string desc = r["description"];
+    std::replace(desc.begin(), desc.end(), ',', ';');
+    s += fmt::format("{},\"{}\",{},{},{}\n", r["label"].get<std::string>(), desc, csv_num(r["front_rms"]),
+                     csv_num(r["arrival_error"]), csv_num(r["gauge_score"]));
+  }
+  return s;
+}
+
+}  // namespace wcbsmpm::report

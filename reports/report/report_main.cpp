@@ -1,0 +1,85 @@
+// wcbsmpm-report: writes OUT/index.html, OUT/report.md and OUT/metrics.json from what generate_report.sh left in OUT.
+#include "report/convergence_results.hpp"
+#include "report/html_report.hpp"
+#include "report/markdown_report.hpp"
+#include "report/report_document.hpp"
+#include "report/report_inputs.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace r = wcbsmpm::report;
+
+/// Writes text to path via a temporary file and a rename.
+void write_file(const fs::path& path, const std::string& text) {
+  const fs::path part = path.string() + ".part";
+  {
+    std::ofstream out(part, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + part.string());
+  }
+  fs::rename(part, path);
+}
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Assemble the validation report from an output folder of reports/generate_report.sh: OUT/runs/* (wcbsmpm run),\n"
+      "OUT/validation/{metrics,claims}.json (wcbsmpm-validate), OUT/bench/bench.csv (wcbsmpm bench), OUT/figures/*\n"
+      "(gnuplot) and the convergence tables of ctest -L convergence. Writes OUT/index.html, OUT/report.md and\n"
+      "OUT/metrics.json (every number in the report). Claims C5 and C6 are judged here from bench.csv.\n"
+      "With --figure-data, writes only OUT/figures/data/sensitivity.csv (input of fig_sensitivity.gp).\n"
+      "Exit status 0 when the files were written (whatever the verdicts), 1 on bad input.",
+      "wcbsmpm-report"};
+  std::string out_dir, mode = "full", command, convergence_dir;
+  std::string readme = std::string(WCBSMPM_SOURCE_DIR) + "/README.md";
+  double elapsed_s = 0.0;
+  bool figure_data = false;
+  app.add_option("--out", out_dir, "the report folder (input and output)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--mode", mode, "quick or full (stated on the page)")->check(CLI::IsMember({"quick", "full"}))->capture_default_str();
+  app.add_option("--command", command, "the command that produced the report (stated on the page)");
+  app.add_option("--convergence", convergence_dir,
+                 "folder of the convergence studies (build/<dir>/verification/runs/convergence); missing: \"not yet measured\"");
+  app.add_option("--readme", readme, "README.md with the 'Modelling choices' and 'Measurement rules' sections")->capture_default_str();
+  app.add_option("--elapsed", elapsed_s, "seconds the driver has run so far (stated on the page)");
+  app.add_flag("--figure-data", figure_data, "write the figure data files only");
+  CLI11_PARSE(app, argc, argv);
+  if (command.empty()) command = fmt::format("reports/generate_report.sh{}", mode == "quick" ? " --quick" : "");
+
+  try {
+    const r::ReportInputs in = r::load_inputs(out_dir, readme);
+    const r::ConvergenceResults conv = r::load_convergence(convergence_dir);
+    const nlohmann::json doc = r::build_document(in, conv, {mode, command, elapsed_s, utc_now()});
+    const fs::path out(out_dir);
+    if (figure_data) {
+      fs::create_directories(out / "figures" / "data");
+      write_file(out / "figures" / "data" / "sensitivity.csv", r::sensitivity_csv(doc));
+      return 0;
+    }
+    write_file(out / "metrics.json", doc.dump(2) + "\n");
+    write_file(out / "index.html", r::render_html(doc));
+    write_file(out / "report.md", r::render_markdown(doc));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,162 @@
+// Implementation of run_folder.hpp: manifest.json and probes.csv of a solver run.
+#include "validation/run_folder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace wcbsmpm::validation {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw std::runtime_error(where + ": " + what);
+}
+
+/// j[path...] or a std::runtime_error naming the dotted key.
+const json& at(const json& j, std::initializer_list<const char*> path, const std::string& where) {
+  const json* node = &j;
+  std::string dotted;
+  for (const char* key : path) {
+    if (!dotted.empty()) dotted += '.';
+    dotted += key;
+    if (!node->is_object() || !node->contains(key)) fail(where, "missing key '" + dotted + "'");
+    node = &(*node)[key];
+  }
+  return *node;
+}
+
+double number(const json& j, std::initializer_list<const char*> path, const std::string& where) {
+  const json& v = at(j, path, where);
+  if (!v.is_number()) fail(where, "key is not a number: " + v.dump());
+  return v.get<double>();
+}
+
+}  // namespace
+
+bool RunSettings::is_paper_setup() const { return variant().empty(); }
+
+std::string RunSettings::variant() const {
+  std::string v;
+  auto add = [&v](const std::string& s) {
+    if (!v.empty()) v += '_';
+    v += s;
+  };
+  if (dim != 2) add(fmt::format("{}d", dim));
+  if (!has_gate) add("nogate");
+  else if (gate_speed_m_per_s != 2.0) add(fmt::format("gate{:g}", gate_speed_m_per_s));
+  if (sound_speed_m_per_s != 100.0) add(fmt::format("c{:g}", sound_speed_m_per_s));
+  if (cfl > 0.0) add(fmt::format("cfl{:g}", cfl));
+  else if (fixed_dt_s != 1.0e-5) add(fmt::format("dt{:g}", fixed_dt_s));
+  if (particles_per_cell != 2) add(fmt::format("ppc{}", particles_per_cell));
+  if (clamp_negative_pressure) add("clamped");
+  return v;
+}
+
+RunSettings settings_from_case(const json& c) {
+  const std::string where = "manifest case";
+  RunSettings s;
+  s.dim = static_cast<int>(number(c, {"dim"}, where));
+  s.order = static_cast<int>(number(c, {"basis", "order"}, where));
+  s.cell_m = number(c, {"domain", "cell"}, where);
+  const json& size = at(c, {"domain", "size"}, where);
+  if (!size.is_array() || size.empty() || !size[0].is_number()) fail(where, "domain.size is not an array of numbers");
+  s.tank_length_m = size[0].get<double>();
+  s.h0_m = number(c, {"reference", "h0"}, where);
+  const json& blocks = at(c, {"block"}, where);
+  if (!blocks.is_array() || blocks.empty()) fail(where, "block is not a non-empty array");
+  s.particles_per_cell = static_cast<int>(number(blocks[0], {"ppc"}, where + " block[0]"));
+  s.has_gate = c.contains("gate");
+  if (s.has_gate) s.gate_speed_m_per_s = number(c, {"gate", "speed"}, where);
+  s.sound_speed_m_per_s = number(c, {"fluid", "c"}, where);
+  const json& time = at(c, {"time"}, where);
+  if (time.contains("dt")) s.fixed_dt_s = number(time, {"dt"}, where + " time");
+  if (time.contains("cfl")) s.cfl = number(time, {"cfl"}, where + " time");
+  if (c.contains("probes") && c["probes"].contains("front_gap_cells"))
+    s.front_gap_cells = number(c, {"probes", "front_gap_cells"}, where);
+  if (c.contains("fluid") && c["fluid"].contains("clamp_negative_pressure"))
+    s.clamp_negative_pressure = at(c, {"fluid", "clamp_negative_pressure"}, where).get<bool>();
+  return s;
+}
+
+RunData load_run(const std::string& folder) {
+  RunData r;
+  r.folder = folder;
+  const std::string manifest_path = folder + "/manifest.json";
+  std::ifstream in(manifest_path);
+  if (!in) fail(manifest_path, "cannot open");
+  json m;
+  try {
+    m = json::parse(in);
+  } catch (const json::exception& e) {
+    fail(manifest_path, e.what());
+  }
+  r.settings = settings_from_case(at(m, {"case"}, manifest_path));
+  const json& spacing = at(m, {"grid", "spacing_m"}, manifest_path);
+  if (!spacing.is_array() || spacing.empty()) fail(manifest_path, "grid.spacing_m is not an array");
+  r.settings.spacing_x_m = spacing[0].get<double>();
+  r.status = at(m, {"status"}, manifest_path).get<std::string>();
+  r.cost.ms_per_step = number(m, {"ms_per_step"}, manifest_path);
+  r.cost.wall_time_s = number(m, {"wall_time_s"}, manifest_path);
+  r.cost.n_steps = static_cast<long long>(number(m, {"n_steps"}, manifest_path));
+  r.cost.threads = static_cast<int>(number(m, {"threads"}, manifest_path));
+  r.cost.n_particles = static_cast<long long>(number(m, {"n_particles"}, manifest_path));
+
+  const std::string variant = r.settings.variant();
+  r.label = fmt::format("q{}_d{:g}{}{}", r.settings.order, r.settings.cell_m, variant.empty() ? "" : "_", variant);
+
+  const std::string probes = folder + "/probes.csv";
+  const auto t = verification::read_column(probes, "T_star");
+  r.front = Series{"L_star", t, verification::read_column(probes, "L_star")};
+  for (const auto& g : at(m, {"case", "gauge"}, manifest_path)) {
+    const std::string name = at(g, {"name"}, manifest_path + " case.gauge[]").get<std::string>();
+    r.gauges[name] = Series{"H_" + name, t, verification::read_column(probes, "H_" + name)};
+  }
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (!(t[i] > t[i - 1])) fail(probes, "T_star is not strictly increasing");
+
+  const fs::path snapshots = fs::path(folder) / "snapshots";
+  if (fs::is_directory(snapshots))
+    for (const auto& e : fs::directory_iterator(snapshots))
+      if (e.path().extension() == ".csv") r.snapshot_files.push_back(e.path().string());
+  std::sort(r.snapshot_files.begin(), r.snapshot_files.end());
+  return r;
+}
+
+double snapshot_time(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return not_found;
+  const auto pos = line.find("t = ");
+  if (line.empty() || line[0] != '#' || pos == std::string::npos) return not_found;
+  try {
+    return std::stod(line.substr(pos + 4));
+  } catch (const std::exception&) {
+    return not_found;
+  }
+}
+
+Snapshot read_snapshot(const std::string& path) {
+  Snapshot s;
+  s.time_s = snapshot_time(path);
+  if (std::isnan(s.time_s)) fail(path, "first line does not state 't = <seconds> s'");
+  s.x = verification::read_column(path, "x");
+  s.y = verification::read_column(path, "y");
+  s.vx = verification::read_column(path, "vx");
+  s.vy = verification::read_column(path, "vy");
+  return s;
+}
+
+Snapshot snapshot_at(const RunData& run, double time_s, double tolerance_s) {
+  for (const auto& f : run.snapshot_files)
+    if (std::abs(snapshot_time(f) - time_s) <= tolerance_s) return read_snapshot(f);
+  fail(run.folder, fmt::format("no snapshot CSV at t = {:g} s", time_s));
+}
+
+}  // namespace wcbsmpm::validation

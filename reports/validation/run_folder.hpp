@@ -1,0 +1,92 @@
+// A solver run folder (probes.csv + manifest.json) read into the curves and settings the validation needs.
+#pragma once
+
+#include "validation/metrics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wcbsmpm::validation {
+
+/// The settings of a run that the metrics and claims depend on, read from
+/// the manifest's resolved "case" (so --set overrides are taken into account).
+struct RunSettings {
+  int order = 0;                  ///< case.basis.order
+  double cell_m = 0.0;            ///< case.domain.cell, the nominal Δ (m)
+  double spacing_x_m = 0.0;       ///< grid.spacing_m[0], the actual x spacing L/N (m)
+  double tank_length_m = 0.0;     ///< case.domain.size[0]
+  double h0_m = 0.0;              ///< case.reference.h0
+  int particles_per_cell = 0;     ///< case.block[0].ppc
+  bool has_gate = false;          ///< a [gate] table exists
+  double gate_speed_m_per_s = 0;  ///< case.gate.speed (0: instantaneous removal)
+  double sound_speed_m_per_s = 0; ///< case.fluid.c
+  double fixed_dt_s = 0.0;        ///< case.time.dt, 0 if the run is CFL-controlled
+  double cfl = 0.0;               ///< case.time.cfl, 0 if the run has a fixed Δt
+  double front_gap_cells = 0.0;   ///< case.probes.front_gap_cells
+  bool clamp_negative_pressure = false;
+  int dim = 2;
+
+  /// L* of the downstream wall, tank_length / h0.
+  double wall_l_star() const { return tank_length_m / h0_m; }
+  /// L* at which the front particle touches the wall: its centre is half an
+  /// initial particle spacing from the wall, as the first particles are from
+  /// the left wall at t = 0.
+  double wall_contact_l_star() const {
+    return (tank_length_m - 0.5 * spacing_x_m / particles_per_cell) / h0_m;
+  }
+  /// The paper's set-up (SPEC §3.1) apart from order and Δ: gate at 2 m/s,
+  /// c = 100 m/s, fixed Δt = 1e-5 s, unclamped pressure, 2 particles per cell, 2D.
+  bool is_paper_setup() const;
+  /// Short description of what differs from the paper's set-up ("" if nothing).
+  std::string variant() const;
+};
+
+/// Cost figures of the manifest (indicative only unless taken on an idle machine).
+struct RunCost {
+  double ms_per_step = 0.0;
+  double wall_time_s = 0.0;
+  long long n_steps = 0;
+  int threads = 0;
+  long long n_particles = 0;
+};
+
+/// A particle snapshot (CSV) at time t: positions and velocities.
+struct Snapshot {
+  double time_s = 0.0;
+  std::vector<double> x, y, vx, vy;
+};
+
+struct RunData {
+  std::string folder;
+  std::string label;  ///< e.g. "q2_d0.02" or "q2_d0.02_gate0" for a variant
+  RunSettings settings;
+  RunCost cost;
+  std::string status;  ///< manifest "status"
+  Series front;        ///< L*(T*)
+  std::map<std::string, Series> gauges;  ///< gauge name (H1…) → H*(T*)
+  std::vector<std::string> snapshot_files;  ///< snapshots/*.csv, sorted
+};
+
+/// Reads folder/manifest.json and folder/probes.csv (columns T_star, L_star,
+/// H_<gauge> for every gauge of the case). \throws std::runtime_error naming
+/// the file and key on a missing file, key or column.
+RunData load_run(const std::string& folder);
+
+/// Settings from the manifest's "case" object. \throws std::runtime_error naming the key.
+RunSettings settings_from_case(const nlohmann::json& case_json);
+
+/// Reads a 2D particle snapshot CSV (header x,y,vx,vy,...; its first comment
+/// line holds "t = <seconds> s"). \throws std::runtime_error naming the file.
+Snapshot read_snapshot(const std::string& path);
+
+/// The snapshot of run whose time is within tolerance_s of time_s, read from
+/// disk; throws std::runtime_error if none.
+Snapshot snapshot_at(const RunData& run, double time_s, double tolerance_s);
+
+/// Time (s) stated in a snapshot CSV's first line, NaN if it has none.
+double snapshot_time(const std::string& path);
+
+}  // namespace wcbsmpm::validation

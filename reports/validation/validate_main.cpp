@@ -1,0 +1,95 @@
+// wcbsmpm-validate: dam-break run folders → metrics.json, claims.json and claims.md (no physics here).
+#include "validation/claims.hpp"
+#include "validation/claims_markdown.hpp"
+#include "validation/dambreak_metrics.hpp"
+#include "validation/experiment.hpp"
+#include "validation/run_folder.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace v = wcbsmpm::validation;
+
+/// Writes text to path via a temporary file and a rename (no half-written file on failure).
+void write_file(const fs::path& path, const std::string& text) {
+  const fs::path part = path.string() + ".part";
+  {
+    std::ofstream out(part, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + part.string());
+  }
+  fs::rename(part, path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Validate WC-BSMPM dam-break runs against the digitised Lobovský et al. (2014) H = 300 mm curves.\n"
+      "Each RUN folder holds probes.csv and manifest.json of `wcbsmpm run`; the order q and Δ are read from\n"
+      "the manifest's resolved case. Writes OUT/metrics.json (every named metric of every run and the\n"
+      "ETSIN 01/02 scatter), OUT/claims.json (verdicts of the paper's claims C1-C7) and OUT/claims.md.\n"
+      "Exit status 0 when the files were written (whatever the verdicts), 1 on bad input.",
+      "wcbsmpm-validate"};
+  std::vector<std::string> runs;
+  std::string out_dir;
+  std::string reference_dir = WCBSMPM_REFERENCE_DIR;
+  bool quiet = false;
+  app.add_option("runs", runs, "run folders (probes.csv + manifest.json)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--out", out_dir, "output folder (created if missing)")->required();
+  app.add_option("--reference", reference_dir, "the repository's reference_data/ folder")
+      ->capture_default_str()
+      ->check(CLI::ExistingDirectory);
+  app.add_flag("--quiet", quiet, "print nothing on success");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const v::MetricDefinitions definitions;
+    const v::Experiment experiment = v::load_experiment(reference_dir);
+    std::vector<v::RunData> data;
+    std::vector<v::RunMetrics> metrics;
+    for (const auto& r : runs) {
+      data.push_back(v::load_run(r));
+      metrics.push_back(v::compute_run_metrics(data.back(), experiment, definitions));
+    }
+    const auto scatter = v::compute_scatter(experiment, definitions);
+    // The tank of the shipped case; runs of other geometries would need their own experiment.
+    const v::ExperimentalArrival arrival =
+        v::experimental_front_arrival(experiment.front, data.front().settings.wall_l_star());
+    const auto claims = v::evaluate_claims(data, metrics);
+
+    nlohmann::json m;
+    m["tool"] = "wcbsmpm-validate";
+    m["reference_dir"] = reference_dir;
+    m["definitions"] = v::to_json(definitions);
+    m["experiment"]["front_arrival"] = v::to_json(arrival);
+    for (const auto& [g, s] : scatter) m["experiment"]["scatter_etsin01_minus_etsin02"][g] = v::to_json(s);
+    m["runs"] = nlohmann::json::array();
+    for (const auto& r : metrics) m["runs"].push_back(v::to_json(r));
+    nlohmann::json c;
+    c["tool"] = "wcbsmpm-validate";
+    c["runs"] = runs;
+    c["claims"] = v::to_json(claims);
+
+    fs::create_directories(out_dir);
+    write_file(fs::path(out_dir) / "metrics.json", m.dump(2) + "\n");
+    write_file(fs::path(out_dir) / "claims.json", c.dump(2) + "\n");
+    write_file(fs::path(out_dir) / "claims.md", v::claims_markdown(claims, metrics, scatter, arrival));
+    if (!quiet)
+      for (const auto& cl : claims) fmt::print("{} {}: {}\n", cl.id, v::to_string(cl.verdict), cl.summary);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,261 @@
+// The quick report (fixture report_quick): figures are valid images, metrics.json agrees with the ledger and
+// the tolerance results of the same run, index.html refers only to files beside it.
+#include "html_links.hpp"
+#include "png_image.hpp"
+#include "reference_table.hpp"
+#include "report_files.hpp"
+#include "report/cost_claims.hpp"
+#include "validation/tolerances.hpp"
+#include "xml_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace v = wcbsmpm::verification;
+namespace rt = wcbsmpm::verification::report_test;
+namespace tol = wcbsmpm::validation::tolerance;
+using nlohmann::json;
+
+// metrics.json copies numbers from validation/metrics.json through nlohmann's round-trip
+// double printing, so they must agree to the last bit; a relative 1e-12 allows for the
+// arithmetic of derived values (differences, ratios) done in another order.
+constexpr double copy_tolerance = 1e-12;
+// A gnuplot figure is mostly white; axes, text and curves must cover more than this fraction
+// of it (the sparsest figure, Fig. 4, covers ≈ 5 %); a blank or single-colour image has 0.
+constexpr double min_ink_fraction = 0.005;
+
+const json& metrics() {
+  static const json m = rt::read_json(rt::report_dir() / "metrics.json");
+  return m;
+}
+
+bool close(double a, double b) { return std::abs(a - b) <= copy_tolerance * std::max({1.0, std::abs(a), std::abs(b)}); }
+
+// ---- figures -------------------------------------------------------------------------------------------
+
+TEST(ReportFigures, TheQuickReportHasFigures4To7) {
+  std::set<std::string> stems;
+  for (const auto& f : metrics()["figures"]) stems.insert(f["stem"].get<std::string>());
+  for (const char* s : {"fig4_front_d0.04", "fig5_gauges_d0.04", "fig6_snapshots_d0.04", "fig7_cost"})
+    EXPECT_TRUE(stems.count(s)) << s;
+  // The convergence and sensitivity figures exist exactly when their data does.
+  EXPECT_EQ(stems.count("fig_convergence") == 1, !metrics()["convergence"]["tables"].empty());
+  EXPECT_EQ(stems.count("fig_sensitivity") == 1, !metrics()["sensitivity"].empty());
+}
+
+TEST(ReportFigures, EveryFigureHasANonEmptyPngThatDecodesAndIsNotBlank) {
+  for (const auto& f : metrics()["figures"]) {
+    SCOPED_TRACE(f["stem"].get<std::string>());
+    ASSERT_TRUE(f["png"].is_string());
+    const fs::path p = rt::report_dir() / f["png"].get<std::string>();
+    ASSERT_TRUE(fs::exists(p));
+    EXPECT_GT(fs::file_size(p), 0u);
+    EXPECT_TRUE(v::has_png_signature(p));
+    const v::RgbaImage img = v::read_png(p);  // throws on a bad chunk, CRC, stream or filter
+    EXPECT_GT(v::colour_statistics(img).fraction_not_dominant, min_ink_fraction);
+  }
+}
+
+TEST(ReportFigures, EveryFigureHasAnSvgThatIsWellFormedXmlWithRootSvg) {
+  for (const auto& f : metrics()["figures"]) {
+    SCOPED_TRACE(f["stem"].get<std::string>());
+    ASSERT_TRUE(f["svg"].is_string());
+    const fs::path p = rt::report_dir() / f["svg"].get<std::string>();
+    ASSERT_TRUE(fs::exists(p));
+    EXPECT_GT(fs::file_size(p), 0u);
+    const auto r = v::check_xml(rt::read_text(p));
+    EXPECT_TRUE(r.well_formed) << r.error;
+    EXPECT_EQ(r.root, "svg");
+  }
+}
+
+TEST(ReportFigures, EveryImageInTheFiguresFolderIsListed) {
+  std::set<std::string> listed;
+  for (const auto& f : metrics()["figures"])
+    for (const char* k : {"png", "svg"})
+      if (f[k].is_string()) listed.insert(f[k].get<std::string>());
+  for (const auto& e : fs::directory_iterator(rt::report_dir() / "figures"))
+    if (e.path().extension() == ".png" || e.path().extension() == ".svg") {
+      EXPECT_TRUE(listed.count("figures/" + e.path().filename().string())) << e.path();
+    }
+}
+
+// ---- metrics.json against the ledger and the tolerances of the same run -----------------------------------
+
+TEST(ReportMetrics, ListsClaimsC1ToC7WithVerdicts) {
+  const json& c = metrics()["claims"];
+  ASSERT_EQ(c.size(), 7u);
+  std::map<std::string, int> counts;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_EQ(c[i]["id"], std::string("C").append(std::to_string(i + 1)));
+    const std::string verdict = c[i]["verdict"];
+    EXPECT_TRUE(verdict == "PASS" || verdict == "FAIL" || verdict == "INCONCLUSIVE") << verdict;
+    ++counts[verdict];
+  }
+  for (const char* v : {"PASS", "FAIL", "INCONCLUSIVE"}) EXPECT_EQ(metrics()["verdict_counts"][v], counts[v]) << v;
+}
+
+TEST(ReportMetrics, ClaimsJudgedByTheValidationToolAreCopiedUnchanged) {
+  const json ledger = rt::read_json(rt::report_dir() / "validation" / "claims.json");
+  for (const auto& c : metrics()["claims"]) {
+    const std::string id = c["id"];
+    if (id == "C5" || id == "C6") continue;  // judged from bench.csv, next test
+    SCOPED_TRACE(id);
+    const auto it = std::find_if(ledger["claims"].begin(), ledger["claims"].end(), [&](const json& l) { return l["id"] == id; });
+    ASSERT_NE(it, ledger["claims"].end());
+    EXPECT_EQ(c["verdict"], (*it)["verdict"]);
+    EXPECT_EQ(c["statement"], (*it)["statement"]);
+    EXPECT_EQ(c["checks"], (*it)["checks"]);
+  }
+}
+
+/// bench.csv rows as (dim, order, cell) → ms per step, read independently of the report tool.
+std::map<std::tuple<int, int, long long>, double> bench_ms() {
+  const std::string p = (rt::report_dir() / "bench" / "bench.csv").string();
+  const auto dim = v::read_column(p, "dim"), order = v::read_column(p, "order"), cell = v::read_column(p, "cell"),
+             ms = v::read_column(p, "ms_per_step"), threads = v::read_column(p, "threads");
+  std::map<std::tuple<int, int, long long>, double> m;
+  for (std::size_t i = 0; i < dim.size(); ++i)
+    if (threads[i] == 1) m[{static_cast<int>(dim[i]), static_cast<int>(order[i]), std::llround(cell[i] * 1e9)}] = ms[i];
+  return m;
+}
+
+TEST(ReportMetrics, CostClaimC5RatiosAreThoseOfBenchCsvAndTheVerdictFollowsTheBand) {
+  const auto ms = bench_ms();
+  const json& c5 = metrics()["claims"][4];
+  ASSERT_EQ(c5["id"], "C5");
+  ASSERT_FALSE(c5["checks"].empty());
+  bool any_fail = false, all_pass = true;
+  for (const auto& k : c5["checks"]) {
+    SCOPED_TRACE(k["scope"].get<std::string>());
+    const std::string scope = k["scope"];  // "3D, Δ = 0.04 m"
+    const int dim = scope[0] - '0';
+    const double cell = std::stod(scope.substr(scope.find("= ") + 2));
+    const auto& ratios = k["numbers"]["ratios_q_to_q_plus_1"];
+    ASSERT_EQ(ratios.size(), 2u);
+    bool in_band = true;
+    for (int q = 1; q <= 2; ++q) {
+      const double expected = ms.at({dim, q + 1, std::llround(cell * 1e9)}) / ms.at({dim, q, std::llround(cell * 1e9)});
+      // bench.csv prints 6 significant digits; the ratio of two such numbers agrees to ~1e-5.
+      EXPECT_NEAR(ratios[q - 1].get<double>(), expected, 1e-5 * expected);
+      in_band = in_band && expected >= wcbsmpm::report::cost_tolerance::order_ratio_low &&
+                expected <= wcbsmpm::report::cost_tolerance::order_ratio_high;
+    }
+    EXPECT_EQ(k["verdict"], in_band ? "PASS" : "FAIL");
+    if (k["counts"].get<bool>()) {
+      EXPECT_EQ(dim, 3);
+      any_fail = any_fail || !in_band;
+      all_pass = all_pass && in_band;
+    }
+  }
+  EXPECT_EQ(c5["verdict"], any_fail ? "FAIL" : all_pass ? "PASS" : "INCONCLUSIVE");
+}
+
+TEST(ReportMetrics, EveryValidationRunIsInTheReport) {
+  const json vm = rt::read_json(rt::report_dir() / "validation" / "metrics.json");
+  EXPECT_EQ(metrics()["validation"]["runs"], vm["runs"]);
+  EXPECT_EQ(metrics()["validation"]["experiment"], vm["experiment"]);
+}
+
+/// The bound each tolerance check must use: the constants of reports/validation/tolerances.hpp.
+double expected_bound(const std::string& id) {
+  static const std::map<std::string, double> bounds = {
+      {"gauge_pre_reflection_rms", tol::gauge_rms_pre_reflection},
+      {"gauge_whole_rms_sanity", tol::sanity_gauge_rms_whole},
+      {"gauge_whole_max_sanity", tol::sanity_gauge_max_whole},
+      {"front_rms", tol::front_rms},
+      {"front_arrival", tol::front_arrival},
+      {"front_rms_sanity_q1", tol::sanity_front_rms},
+      {"front_arrival_sanity_q1", tol::sanity_front_arrival},
+      {"h1_falls", 0.0},
+      {"arrival_order", 0.0}};
+  return bounds.at(id);
+}
+
+TEST(ReportMetrics, ToleranceChecksRecomputeFromTheValidationMetricsOfTheSameRun) {
+  const json vm = rt::read_json(rt::report_dir() / "validation" / "metrics.json");
+  const json& checks = metrics()["tolerance_checks"];
+  ASSERT_FALSE(checks.empty());
+  std::set<std::string> runs_checked;
+  for (const auto& t : checks) {
+    SCOPED_TRACE(t["run"].get<std::string>() + " " + t["id"].get<std::string>());
+    std::vector<double> inputs;
+    for (const auto& s : t["sources"]) {
+      const json& x = vm.at(json::json_pointer(s.get<std::string>()));
+      inputs.push_back(x.is_number() ? x.get<double>() : NAN);
+    }
+    ASSERT_FALSE(inputs.empty());
+    const std::string how = t["derivation"];
+    double value = NAN;
+    if (how == "value") value = inputs[0];
+    else if (how == "max") value = *std::max_element(inputs.begin(), inputs.end());
+    else if (how == "difference") value = inputs[0] - inputs[1];
+    else if (how == "max_consecutive_difference") value = std::max(inputs[0] - inputs[1], inputs[1] - inputs[2]);
+    else FAIL() << "unknown derivation " << how;
+    ASSERT_TRUE(t["value"].is_number());
+    EXPECT_TRUE(close(t["value"].get<double>(), value)) << t["value"] << " vs " << value;
+    const double bound = expected_bound(t["id"]);
+    EXPECT_EQ(t["bound"].get<double>(), bound);
+    const std::string rel = t["relation"];
+    const bool holds = rel == "<=" ? value <= bound : rel == "<" ? value < bound : std::abs(value) <= bound;
+    EXPECT_EQ(t["verdict"], holds ? "PASS" : "FAIL");
+    EXPECT_EQ(t["judged"].get<bool>(), std::abs(t["cell_m"].get<double>() - 0.02) < 1e-9);
+    runs_checked.insert(t["run"]);
+  }
+  // Every completed paper-set-up run has its checks.
+  for (const auto& r : vm["runs"])
+    if (r["paper_setup"].get<bool>() && r["status"] == "completed") {
+      EXPECT_TRUE(runs_checked.count(r["label"])) << r["label"];
+    }
+}
+
+// ---- the pages -------------------------------------------------------------------------------------------
+
+TEST(ReportPages, IndexHtmlRefersOnlyToFilesThatExistBesideIt) {
+  const std::string html = rt::read_text(rt::report_dir() / "index.html");
+  const auto refs = v::html_references(html);
+  ASSERT_FALSE(refs.empty());
+  std::set<std::string> anchors;
+  for (const auto& r : refs) {
+    SCOPED_TRACE(r);
+    EXPECT_FALSE(v::is_external_reference(r)) << "the page must not need the network or absolute paths";
+    if (r.empty() || r[0] == '#') {
+      anchors.insert(r);
+      continue;
+    }
+    const fs::path target = rt::report_dir() / r.substr(0, r.find_first_of("?#"));
+    EXPECT_TRUE(fs::is_regular_file(target));
+  }
+  // Every in-page link has its target id.
+  for (const auto& a : anchors)
+    if (a.size() > 1) {
+      EXPECT_NE(html.find("id=\"" + a.substr(1) + "\""), std::string::npos) << a;
+    }
+  // Every figure is on the page.
+  for (const auto& f : metrics()["figures"])
+    EXPECT_NE(html.find("src=\"" + f["png"].get<std::string>() + "\""), std::string::npos) << f["stem"];
+}
+
+TEST(ReportPages, ReportMdStatesEveryClaimWithItsVerdict) {
+  const std::string md = rt::read_text(rt::report_dir() / "report.md");
+  EXPECT_NE(md.find(metrics()["title"].get<std::string>()), std::string::npos);
+  for (const auto& c : metrics()["claims"])
+    EXPECT_NE(md.find("| " + c["id"].get<std::string>() + " "), std::string::npos) << c["id"];
+  for (const auto& c : metrics()["claims"]) {
+    const std::string row_start = "| " + c["id"].get<std::string>() + " ";
+    const auto p = md.find(row_start);
+    ASSERT_NE(p, std::string::npos);
+    const std::string row = md.substr(p, md.find('\n', p) - p);
+    EXPECT_NE(row.find("**" + c["verdict"].get<std::string>() + "**"), std::string::npos) << row;
+  }
+}
+
+}  // namespace
