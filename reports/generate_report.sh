@@ -2,7 +2,7 @@
 # Builds the solver, runs the validation cases (reusing fresh outputs), and writes the validation report.
 #
 # Usage: reports/generate_report.sh [--quick] [--out DIR] [--jobs N] [--build DIR] [--no-build] [--convergence DIR]
-#   --quick        Δ = 0.04 m only, short benchmark: about a minute on an idle 2-core machine
+#   --quick        Δ = 0.04 m only, short benchmark: about 20 s on an idle 2-core machine once built
 #   --out          output folder (default: report/ at the repository root)
 #   --jobs         cases run at once, one thread each (default 2, the machine's cores)
 #   --build        build tree (default build/release, configured by `cmake --preset release`)

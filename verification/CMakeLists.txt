@@ -1,5 +1,5 @@
 # The layered verification suite. ctest labels: unit, transfer, hydrostatic,
-# convergence, validation (the dam break), report, smoke (solver end-to-end).
+# convergence, validation (the dam break), report, reliability, smoke (solver end-to-end).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

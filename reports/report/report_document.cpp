@@ -374,7 +374,8 @@ json manifests_section(const ReportInputs& in) {
       j["n_steps"] = m.value("n_steps", 0);
       j["ms_per_step"] = m.value("ms_per_step", 0.0);
       j["wall_time_s"] = m.value("wall_time_s", 0.0);
-      j["time_step_s"] = m.value("time_step_s", 0.0);
+      // A number, or "cfl" for a CFL-controlled run.
+      j["time_step_s"] = m.contains("time_step_s") ? m["time_step_s"] : json(nullptr);
       j["spacing_m"] = m.contains("grid") ? m["grid"].value("spacing_m", json::array()) : json::array();
     }
     rows.push_back(std::move(j));

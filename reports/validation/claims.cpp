@@ -220,9 +220,9 @@ Claim claim_c4(const Ledger& l) {
 
 Claim claim_cost(const Ledger& l, const char* id, const char* statement) {
   Claim c{id, statement,
-          "Needs the cost study of the performance issue (serial, idle machine, several resolutions). Until it "
-          "exists the verdict is INCONCLUSIVE; the ms/step of the runs below are indicative only (shared machine, "
-          "thread counts as run).",
+          "Needs the cost study (wcbsmpm bench: serial, several resolutions), which wcbsmpm-validate does not "
+          "read: INCONCLUSIVE here; the report (wcbsmpm-report) judges C5 and C6 from bench.csv. The ms/step of "
+          "the runs below are indicative only (shared machine, thread counts as run).",
           Verdict::inconclusive, "", {}};
   ClaimCheck k;
   k.scope = "all runs";
@@ -237,7 +237,7 @@ Claim claim_cost(const Ledger& l, const char* id, const char* statement) {
     }
   k.detail = detail.empty() ? "no runs" : detail;
   c.checks.push_back(std::move(k));
-  c.summary = "INCONCLUSIVE until the cost study of the performance issue exists";
+  c.summary = "INCONCLUSIVE without the cost study (bench.csv); the report judges it from wcbsmpm bench";
   finish(c);
   return c;
 }

@@ -30,7 +30,7 @@ const std::vector<KeySpec>& case_keys() {
       {"block[].max", "array of floats", "m", "required", "dim entries, > min, inside the box", "upper corner of a fluid block"},
       {"block[].ppc", "integer", "-", "2", "1 … 16", "particles per cell per axis"},
       {"block[].velocity", "array of floats", "m/s", "zero", "dim entries", "initial velocity of the block"},
-      {"block[].density", "string", "-", "\"uniform\"", "\"uniform\" or \"hydrostatic\"", "initial density: ρ0, or the Tait density of P = ρ0 |g| (y_top − y)"},
+      {"block[].density", "string", "-", "\"uniform\"", "\"uniform\" or \"hydrostatic\"", "initial density: ρ0, or the column at rest: P(d) = B[(1 + (γ−1)|g| d/c²)^{γ/(γ−1)} − 1], B = ρ0 c²/γ, d = y_top − y, and ρ = ρ(P)"},
       {"block[].placement", "string", "-", "\"uniform\"", "\"uniform\" or \"gauss\"",
        "particles per cell: centres of equal sub-boxes (the paper), or the ppc Gauss-Legendre points per axis of each cell (exact initial quadrature of the DOF gradients near walls; the q = 3 fix, verification/README.md)"},
       {"initial_velocity.sine_amplitude", "float", "m/s", "0", "any", "adds u_a = A sin(π x_a / L_a) on axis a (standing-wave tests)"},

@@ -114,7 +114,8 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
         volume *= axes[i].length[j];
         rest /= axes[i].x.size();
       }
-      const double pressure = block.hydrostatic_density ? eos.rho0 * g * (block.max_m[1] - x[1]) : 0.0;
+      // The exact Tait column, so that the start is in (continuous) equilibrium.
+      const double pressure = block.hydrostatic_density ? eos.hydrostatic_pressure(g, block.max_m[1] - x[1]) : 0.0;
       const double density = block.hydrostatic_density ? eos.density(pressure) : eos.rho0;
       Vec<Dim> v = v0;
       const int axis = config.sine_velocity_axis;

@@ -51,8 +51,6 @@ convergence_study(hydrostatic_q1_uniform_ppc2 ${_hydro} --order 1 --start tait)
 convergence_study(hydrostatic_q2_uniform_ppc2 ${_hydro} --order 2 --start tait)
 convergence_study(hydrostatic_q3_uniform_ppc2 ${_hydro} --order 3 --start tait)
 convergence_study(hydrostatic_q3_gauss_ppc2 ${_hydro} --order 3 --start tait --placement gauss)
-convergence_study(hydrostatic_q1_uniform_ppc2_case_start hydrostatic --case ${_column} --cells 0.04,0.02,0.01 --end 0.05
-  --order 1 --start case)
 
 # The helpers are checked before they judge anything.
 wcbsmpm_gtest(convergence_study_test convergence convergence_study_test.cpp)

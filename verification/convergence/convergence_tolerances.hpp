@@ -75,12 +75,12 @@ inline constexpr double hydrostatic_q2_order = 1.2;
 /// circulation speed does not fall with Δ (order ≤ 0.2, measured ≈ 0).
 inline constexpr double hydrostatic_q3_paper_max_order = 0.8;
 inline constexpr double hydrostatic_q3_paper_max_speed_order = 0.2;
-/// The case file's start (P = ρ0 g (h − y), not the Tait profile) leaves a
-/// continuum-level imbalance g d/(2c²) relative (1.5e-4 at the bottom) that
-/// the non-dissipative scheme keeps as an undamped column oscillation: the
-/// q = 1 error at the end time does not converge (|order| ≤ 0.3 over
-/// Δ = 0.04, 0.02, 0.01 m) and stays ≥ 30 % of the mismatch's L2 norm.
-inline constexpr double case_start_max_abs_order = 0.3;
-inline constexpr double case_start_min_fraction = 0.3;
+/// The case file's hydrostatic start against the exact Tait column of the
+/// verification oracle (TaitHydrostatics, written from the column's mass
+/// rather than its height): the two formulas agree to the round-off of a
+/// std::pow of a number near 1 (≈ 1e-16 relative) times the condition number of
+/// B·(u^{γ/(γ−1)} − 1) at small depth, B/(ρ0 g d) ≤ c²/(γ g Δ/4) ≈ 3e5 for the
+/// shallowest particle at Δ = 0.02 m: 1e-10 relative to ρ0 g h covers it.
+inline constexpr double case_start_relative_pressure = 1e-10;
 
 }  // namespace wcbsmpm::verification::convergence

@@ -4,6 +4,7 @@
 #include "study_results.hpp"
 
 #include "wcbsmpm/case_config.hpp"
+#include "wcbsmpm/setup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,25 +55,23 @@ TEST(HydrostaticPressure, CubicPaperConfigurationDoesNotConverge) {
   EXPECT_LE(v.order(tol::finest_levels), tol::hydrostatic_q3_paper_max_speed_order);
 }
 
-TEST(HydrostaticPressure, CaseFileStartKeepsItsWeakCompressibilityImbalance) {
-  // The case's hydrostatic start sets P = ρ0 g (h − y); the Tait column is
-  // P = B[(1 + (γ−1) g d/c²)^{γ/(γ−1)} − 1] ≈ ρ0 g d (1 + g d/(2c²)). Its L2
-  // norm over the column (uniform particle mass to O(gh/c²)), by the midpoint
-  // rule on 3000 layers:
+TEST(HydrostaticPressure, CaseFileStartIsTheExactTaitColumn) {
+  // The solver's hydrostatic start (block[].density = "hydrostatic") must be the
+  // continuum equilibrium that the studies above start from; a linear start
+  // P = ρ0 g (h − y) leaves an imbalance of g d/(2c²) relative (1.5e-4 at the
+  // bottom) that the non-dissipative scheme keeps as an undamped oscillation.
   const auto config = wcbsmpm::load_case(std::string(WCBSMPM_CASES_DIR) + "/hydrostatic_column.toml");
+  const auto fluid = wcbsmpm::make_fluid(config);
+  const auto grid = wcbsmpm::make_grid<2>(config);
+  const auto particles = wcbsmpm::make_particles<2>(config, grid, fluid.eos);
   const double h = config.blocks.front().max_m[1], g = -config.gravity_m_per_s2[1], rho0 = config.rho0_kg_per_m3;
-  const auto tait = TaitHydrostatics::of_height(rho0, config.sound_speed_m_per_s, config.gamma, g, h);
-  double s = 0.0;
-  constexpr int layers = 3000;
-  for (int i = 0; i < layers; ++i) {
-    const double y = (i + 0.5) * h / layers, d = rho0 * g * (h - y) - tait.pressure(y);
-    s += d * d;
+  const auto exact = TaitHydrostatics::of_height(rho0, config.sound_speed_m_per_s, config.gamma, g, h);
+  ASSERT_GT(particles.n_particles(), 0u);
+  for (std::size_t p = 0; p < particles.n_particles(); ++p) {
+    const double y = particles.x_p[p][1], P = exact.pressure(y);
+    ASSERT_NEAR(particles.pressure_p[p], P, tol::case_start_relative_pressure * rho0 * g * h) << "particle at y = " << y;
+    ASSERT_NEAR(particles.rho_p[p], fluid.eos.density(P), 1e-12 * rho0) << "particle at y = " << y;
   }
-  const double mismatch = std::sqrt(s / layers) / (rho0 * g * h);
-  const auto e = load_study("hydrostatic_q1_uniform_ppc2_case_start", "pressure_end");
-  SCOPED_TRACE(describe("hydrostatic_q1_uniform_ppc2_case_start", e) + "mismatch norm " + std::to_string(mismatch));
-  EXPECT_LE(std::abs(e.order()), tol::case_start_max_abs_order);
-  for (const double err : e.errors()) EXPECT_GE(err, tol::case_start_min_fraction * mismatch);
 }
 
 }  // namespace

@@ -204,7 +204,7 @@ TEST(LiteratureClaims, LedgerEntriesL1AndL2AreWrittenWithTheirNumbers) {
   for (const char* s : {"crossing_q1_uniform_ppc2", "crossing_q2_uniform_ppc2"})
     md += fmt::format("\n#### {}\n\n{}", s, wave_table(s, crossing));
   for (const char* s : {"hydrostatic_q1_uniform_ppc2", "hydrostatic_q2_uniform_ppc2", "hydrostatic_q3_uniform_ppc2",
-                        "hydrostatic_q3_gauss_ppc2", "hydrostatic_q1_uniform_ppc2_case_start"})
+                        "hydrostatic_q3_gauss_ppc2"})
     md += fmt::format("\n#### {}\n\n{}", s, hydrostatic_table(s));
   md +=
       "\n#### Time-step check (N = 128, CFL 0.1 vs 0.05)\n\n| study | quantity | CFL 0.1 | CFL 0.05 | change "

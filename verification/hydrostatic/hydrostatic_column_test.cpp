@@ -68,11 +68,11 @@ TEST_P(HydrostaticColumn, TotalMassIsExact) {
   // Particle masses never change and the total is summed in the same order
   // at every sample: the same double, bit for bit.
   for (std::size_t i = 0; i < mass.size(); ++i) EXPECT_EQ(mass[i], mass.front()) << "sample " << i;
-  // And it is the mass of the hydrostatic initial density ρ(P), P = ρ0 g (h − y):
-  // L_x ρ0 ∫_0^h (1 + a(h − y))^{1/γ} dy = L_x ρ0 ((1 + a h)^{1+1/γ} − 1)/(a (1 + 1/γ)), a = γ g/c².
+  // And it is the mass of the exact Tait column at rest: the bottom pressure
+  // balances the weight, m = L_x P(h)/g with P(h) = B[(1 + (γ−1) g h/c²)^{γ/(γ−1)} − 1].
   const ColumnPhysics f;
-  const double a = f.gamma * f.g / (f.c * f.c), e = 1.0 + 1.0 / f.gamma;
-  const double exact = box_width_m * f.rho0 * (std::pow(1.0 + a * water_height_m, e) - 1.0) / (a * e);
+  const double B = f.rho0 * f.c * f.c / f.gamma, e = f.gamma / (f.gamma - 1.0);
+  const double exact = box_width_m * B * (std::pow(1.0 + (f.gamma - 1.0) * f.g * water_height_m / (f.c * f.c), e) - 1.0) / f.g;
   EXPECT_NEAR(mass.front(), exact, tolerance::initial_mass_rel * exact);
 }
 

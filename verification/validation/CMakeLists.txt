@@ -1,4 +1,4 @@
-# label: validation (see verification/README.md and README.md here)
+# label: validation (see verification/README.md; the tools and the ledger: reports/README.md)
 # The dam break of Lobovský et al. (2014), H = 300 mm, against the digitised curves (issue 4).
 # The paper's set-up (Δ = 0.02 m, gate at 2 m/s, Δt = 1e-5 s, to T* = 8) is run once per order
 # as a fixture and checked many times; the particle snapshots at the paper's Fig. 6 instants

@@ -41,7 +41,8 @@ class Runs {
 /// table), not failures to hide. Each is asserted strictly the other way round, so that a
 /// change that meets the bound fails here and the entry, the note and the report are updated.
 /// Measured at Δ = 0.02 m (2026-12-16): front RMS q2 0.112, q3 0.141; arrival q3 −0.137 T*;
-/// H4 pre-reflection RMS q3 0.071/0.075 (the reflected bore is back at H4 at T* ≈ 5.4 < 5.5).
+/// H4 pre-reflection RMS q3 0.071/0.075 (the leading edge of the q = 3 reflected bore is at H4 by
+/// T* = 5.47, inside the window [0, 5.5]; the ledger's reflected-arrival metric gives 5.53).
 /// Why: a front one particle thick runs ahead on the free-slip bed from T* ≈ 1 (late mean
 /// ΔL* +0.14 at q2), which a bed with friction does not do; c = 200 m/s changes L* by < 0.003
 /// and the q = 3 Gauss placement of the wall-quadrature fix makes the front faster still.

@@ -17,6 +17,15 @@ struct TaitEquationOfState {
   double pressure(double rho) const { return rho0 * c * c / gamma * (power(rho / rho0) - 1.0); }
   /// Density (kg/m³) at pressure p (Pa): the inverse of pressure().
   double density(double p) const { return rho0 * std::pow(1.0 + gamma * p / (rho0 * c * c), 1.0 / gamma); }
+  /// Pressure (Pa) at depth d (m) below the free surface of a column at rest
+  /// under gravity g (m/s²): the solution of dP/dy = −ρ(P) g with P = 0 at the
+  /// surface, P = B[(1 + (γ−1) g d/c²)^{γ/(γ−1)} − 1], B = ρ0 c²/γ
+  /// (B(e^{g d/c²} − 1) for γ = 1); ρ0 g d to first order in g d/c².
+  double hydrostatic_pressure(double g, double d) const {
+    const double B = rho0 * c * c / gamma, s = g * d / (c * c);
+    if (gamma == 1.0) return B * std::expm1(s);
+    return B * (std::pow(1.0 + (gamma - 1.0) * s, gamma / (gamma - 1.0)) - 1.0);
+  }
   /// Sound speed √(dP/dρ) (m/s) at density rho.
   double sound_speed(double rho) const { return c * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
 
