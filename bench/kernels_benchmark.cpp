@@ -35,7 +35,7 @@ struct KernelState {
     grid = std::make_unique<Grid<Dim>>(stepper.grid());
     basis = std::make_unique<TensorBasis<Dim, Order>>(grid->knot_vectors());
     walls = std::make_unique<SlipWalls<Dim>>(*grid);
-    schedule = std::make_unique<StripSchedule>(grid->n_cells(0), Order);
+    schedule = std::make_unique<StripSchedule>(*grid, Order);
     weights.resize(particles->n_particles());
     compute_weights(*basis, *particles, weights);
     schedule->build(weights);

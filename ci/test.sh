@@ -1,9 +1,23 @@
 #!/usr/bin/env bash
-# The README's test command: install dependencies, build (Release), run the whole ctest suite.
+# The README's test command: install dependencies, build (Release), run the whole ctest suite, then the
+# unit, transfer, hydrostatic and reliability labels under ASan + UBSan and the case-loader fuzzer for 60 s.
+# Usage: ci/test.sh [--fast] [CTEST ARGS...]   (--fast: the Release ctest only; arguments go to that ctest)
+# About 25 minutes on a fresh 2-core machine (installs ≈ 2, Release build ≈ 5, ctest ≈ 5, sanitizer build and
+# labels ≈ 11, fuzzer ≈ 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash ci/install_deps.sh
-bash ci/install_deps.sh browser
+fast=0
+if [ "${1:-}" = "--fast" ]; then fast=1; shift; fi
+step() { printf '\n== %s (%s) ==\n' "$*" "$(date +%H:%M:%S)" >&2; }
+step "dependencies"
+bash ci/install_deps.sh browser fuzz
+step "Release build"
 cmake --preset release >/dev/null
 cmake --build --preset release
+step "ctest, every label"
 ctest --preset release "$@"
+[ $fast = 1 ] && exit 0
+step "ASan + UBSan: unit, transfer, hydrostatic, reliability"
+bash ci/sanitize.sh
+step "fuzzing the case loader"
+bash ci/fuzz.sh 60

@@ -9,7 +9,8 @@ set xtics ('0.01' 0.01, '0.02' 0.02, '0.04' 0.04)
 set format y '10^{%L}'
 set key outside right top font ',9'
 set grid xtics ytics mytics
-pick(d, q, v) = (column("dim") == d && column("order") == q && v > 0) ? v : NaN
+# Serial rows only (threads = 1): the paper's numbers are serial; `bench --threads 1,2` adds 2-thread rows.
+pick(d, q, v) = (column("dim") == d && column("order") == q && column("threads") == 1 && v > 0) ? v : NaN
 # The paper's Table 1 (SPEC §5), ms of CPU per step: Δ, q = 1, 2, 3.
 $paper << EOD
 cell,q1,q2,q3

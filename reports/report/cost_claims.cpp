@@ -62,6 +62,20 @@ double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) 
 
 }  // namespace
 
+std::map<int, double> thread_speedups(const std::vector<BenchRow>& rows, int dim, double cell_m,
+                                      int threads) {
+  std::map<int, const BenchRow*> serial, parallel;
+  for (const auto& r : rows) {
+    if (r.dim != dim || cell_key(r.cell_m) != cell_key(cell_m)) continue;
+    if (r.threads == 1) serial[r.order] = &r;
+    if (r.threads == threads) parallel[r.order] = &r;
+  }
+  std::map<int, double> speedups;
+  for (const auto& [q, r] : parallel)
+    if (serial.count(q)) speedups[q] = serial.at(q)->ms_per_step / r->ms_per_step;
+  return speedups;
+}
+
 double bench_cells(double cell_m, double length_m, double height_m) {
   return std::round(length_m / cell_m) * std::round(height_m / cell_m);
 }
@@ -100,6 +114,21 @@ json claim_c5(const std::vector<BenchRow>& rows) {
     for (const double pr : paper_ratios) paper_json.push_back(std::isnan(pr) ? json(nullptr) : json(pr));
     k["numbers"] = {{"ratios_q_to_q_plus_1", ratios}, {"paper_ratios", paper_json},
                     {"band", {tol::order_ratio_low, tol::order_ratio_high}}};
+    // Reported beside the serial ratios, never judged: only when bench.csv has the multi-thread rows.
+    if (ck == cell_key(reported_speedup_cell_m)) {
+      const auto speedups = thread_speedups(rows, dim, cell, reported_speedup_threads);
+      std::string text;
+      json by_order = json::object();
+      for (const auto& [q, s] : speedups) {
+        text += fmt::format("{}q{} ×{:.2f}", text.empty() ? "" : ", ", q, s);
+        by_order[fmt::format("q{}", q)] = s;
+      }
+      if (!speedups.empty()) {
+        k["detail"] = k["detail"].get<std::string>() +
+                      fmt::format("; {} threads vs 1 (not judged): {}", reported_speedup_threads, text);
+        k["numbers"][fmt::format("speedup_{}_threads", reported_speedup_threads)] = by_order;
+      }
+    }
     c["checks"].push_back(std::move(k));
   }
   finish(c);

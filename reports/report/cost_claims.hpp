@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <vector>
 
 namespace wcbsmpm::report {
@@ -26,6 +27,15 @@ inline constexpr int judged_threads = 1;
 /// The paper's Table 1 is 3D one cell thick: 3D rows are judged, 2D rows reported.
 inline constexpr int judged_dim = 3;
 }  // namespace cost_tolerance
+
+/// The thread speed-up reported with C5 (not judged: the paper's numbers are serial): 2 threads against 1
+/// at Δ = 0.01 m, the finest cell of Table 1, when bench.csv has such rows (`wcbsmpm bench --threads 1,2`).
+inline constexpr int reported_speedup_threads = 2;
+inline constexpr double reported_speedup_cell_m = 0.01;
+
+/// Per order, ms(1 thread) / ms(threads) of the rows at (dim, cell_m) (median ms per step); only the
+/// orders with both rows.
+std::map<int, double> thread_speedups(const std::vector<BenchRow>& rows, int dim, double cell_m, int threads);
 
 /// Number of background cells of the bench's dam break at cell size cell_m in the tank
 /// [length_m × height_m] (one cell thick in 3D): round(L/Δ)·round(H/Δ), as the solver's grid.

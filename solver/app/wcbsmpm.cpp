@@ -77,22 +77,73 @@ int main(int argc, char** argv) {
 
   wcbsmpm::CostBenchmarkOptions bench_options;
   std::string bench_out = "bench";
+  bool bench_scaling = false, bench_table1 = false;
   CLI::App* bench = app.add_subcommand(
       "bench",
-      "Reproduce the paper's Table 1: ms per step of the dam break for each order, cell size and dimension\n"
-      "(3D one cell thick with 2x2x2 particles per cell, as the paper; 2D with 2x2). Times windows of steps after\n"
-      "a warm-up and reports the median; writes DIR/bench.csv and prints the table with the paper's numbers.\n"
-      "The default 0.2 s of flow (20,000 steps, to T* = 1.1) covers collapse and run-out; --end 1.4 times the\n"
-      "whole run to T* = 8 (the 3D 0.01 m cases then take several minutes each).");
-  bench->add_option("--out", bench_out, "output folder for bench.csv")->capture_default_str();
-  bench->add_option("--end", bench_options.end_time_s, "simulated time per configuration (s)")->capture_default_str();
-  bench->add_option("--dims", bench_options.dims, "dimensions")->delimiter(',')->capture_default_str();
-  bench->add_option("--orders", bench_options.orders, "B-spline orders")->delimiter(',')->capture_default_str();
-  bench->add_option("--cells", bench_options.cells_m, "cell sizes (m)")->delimiter(',')->capture_default_str();
-  bench->add_option("--threads", bench_options.threads, "OpenMP threads")->check(CLI::Range(1, 1024))->capture_default_str();
-  bench->add_option("--window", bench_options.window_steps, "steps per timing window")->check(CLI::Range(1, 1000000))->capture_default_str();
-  bench->add_option("--case-2d", bench_options.case_2d, "2D case")->default_str("verification/cases/dambreak_lobovsky_h300.toml");
-  bench->add_option("--case-3d", bench_options.case_3d, "3D case")->default_str("verification/cases/dambreak_lobovsky_h300_3d.toml");
+      "Time the solver on the dam break: wall clock, median over windows of steps after a warm-up\n"
+      "(50 steps, fewer for very short runs). Two studies:\n"
+      "* Table 1 (the paper's; run unless --scaling is given without --table1): ms per step for each\n"
+      "  dimension, cell size, order and thread count, --end seconds of flow each; thread counts\n"
+      "  innermost, so the rows compared are timed back to back. 3D is one cell thick with 2x2x2\n"
+      "  particles per cell (the paper's set-up), 2D has 2x2. Writes DIR/bench.csv: '#' lines (git hash,\n"
+      "  cores and CPU model, load average before and after), then one row per (dim, order, cell,\n"
+      "  threads): dim,order,cell,n_particles,n_dofs,threads,steps (timed),ms_per_step (median of the\n"
+      "  windows),ms_per_step_mean,ms_first_window,ms_last_window,ns_per_particle_step,rss_start_mib,\n"
+      "  rss_end_mib,paper_ms (Table 1: 3D, serial Fortran),speedup (paper_ms / ms_per_step),\n"
+      "  state_checksum (FNV-1a of the final particle state: the same on every thread count when the\n"
+      "  results are bit-identical). Prints the table; with several --threads also each row's speed-up\n"
+      "  over the 1-thread row (ratio of the medians) and whether its result is bit-identical to it.\n"
+      "* Scaling (--scaling): the 2D case at cell 0.02 m with the box, the water block and the gate x\n"
+      "  scaled by k = sqrt(N / 1800) (1800: the particles of the unscaled case; cell, particles per cell\n"
+      "  and dt kept, gauges dropped), for each N of --scaling-particles, each order and each thread\n"
+      "  count: --scaling-steps timed steps in 10 windows. Writes DIR/scaling.csv ('#' lines as\n"
+      "  bench.csv, then scale,order,n_particles,n_dofs,threads,steps,ms_per_step,ns_per_particle_step,\n"
+      "  rss_start_mib,rss_end_mib,rss_peak_mib (VmHWM of the configuration),bytes_per_particle\n"
+      "  ((rss_end - RSS before the state was built) / n_particles)). Prints the table and, per order and\n"
+      "  thread count, the ratio max/min of ns_per_particle_step over the levels.\n"
+      "Run times measured on a 2-core AMD EPYC, nothing else running: the default Table 1 study\n"
+      "(18 configurations of 20,000 steps, 1 thread) 7 min; --end 1.4 (to T* = 8) about 7 times that;\n"
+      "the example below 5-6 min; --scaling --orders 2 50 s; the default --scaling (3 orders) 3 min, nearly\n"
+      "all of it in the 1e6 level. Every further thread count adds its own run of each configuration.\n"
+      "Other processes on the machine slow the timings: run it alone.\n"
+      "Example: wcbsmpm bench --out b --dims 2,3 --orders 1,2,3 --cells 0.01 --threads 1,2 --end 0.1");
+  bench->add_option("--out", bench_out, "output folder for bench.csv and scaling.csv")->capture_default_str();
+  bench->add_option("--end", bench_options.end_time_s, "Table 1: simulated time per configuration (s)")
+      ->capture_default_str();
+  bench->add_option("--dims", bench_options.dims, "Table 1: dimensions")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--orders", bench_options.orders, "B-spline orders (both studies)")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--cells", bench_options.cells_m, "Table 1: cell sizes (m)")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--threads", bench_options.threads,
+                    "OpenMP thread counts, e.g. 1,2: each configuration is timed once per count (both\n"
+                    "studies)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  bench->add_option("--window", bench_options.window_steps, "Table 1: steps per timing window")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  bench->add_option("--case-2d", bench_options.case_2d, "2D case (both studies)")
+      ->default_str("verification/cases/dambreak_lobovsky_h300.toml");
+  bench->add_option("--case-3d", bench_options.case_3d, "3D case (Table 1)")
+      ->default_str("verification/cases/dambreak_lobovsky_h300_3d.toml");
+  bench->add_flag("--scaling", bench_scaling,
+                  "run the scaling study (cost and memory per particle as the 2D box grows); the Table 1\n"
+                  "study is then skipped unless --table1 is given too");
+  bench->add_flag("--table1", bench_table1, "with --scaling: run the Table 1 study as well");
+  bench->add_option("--scaling-particles", bench_options.scaling_particles,
+                    "scaling: target particle counts (the box is scaled to the nearest whole cells)")
+      ->delimiter(',')
+      ->check(CLI::Range(1.0, 5.0e7))
+      ->capture_default_str();
+  bench->add_option("--scaling-steps", bench_options.scaling_steps, "scaling: timed steps per level")
+      ->check(CLI::Range(10LL, 100000000LL))
+      ->capture_default_str();
 
   bool markdown = false;
   CLI::App* keys = app.add_subcommand("keys", "List every case-file key: type, unit, default, allowed values, meaning.");
@@ -120,17 +171,28 @@ int main(int argc, char** argv) {
   if (*bench) {
     try {
       if (bench_options.case_2d.empty()) bench_options.case_2d = "verification/cases/dambreak_lobovsky_h300.toml";
-      if (bench_options.case_3d.empty()) bench_options.case_3d = "verification/cases/dambreak_lobovsky_h300_3d.toml";
-      const auto rows = wcbsmpm::run_cost_benchmark(bench_options, [](const std::string& m) { wcbsmpm::log::info(m); });
-      std::filesystem::create_directories(bench_out);
-      wcbsmpm::write_file_atomically(std::filesystem::path(bench_out) / "bench.csv", wcbsmpm::cost_table_csv(rows, WCBSMPM_GIT_HASH));
-      std::string table = fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10} {:>10} {:>8}\n", "dim", "order", "cell", "particles",
-                                      "threads", "ms/step", "paper ms", "speedup");
-      for (const auto& r : rows)
-        table += fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10.4f} {:>10} {:>8}\n", r.dim, r.order, r.cell_m, r.n_particles,
-                             r.threads, r.ms_per_step, r.paper_ms > 0 ? fmt::format("{:.3f}", r.paper_ms) : "-",
-                             r.paper_ms > 0 ? fmt::format("{:.1f}x", r.paper_ms / r.ms_per_step) : "-");
-      std::fputs(table.c_str(), stdout);
+      if (bench_options.case_3d.empty())
+        bench_options.case_3d = "verification/cases/dambreak_lobovsky_h300_3d.toml";
+      const auto log_info = [](const std::string& m) { wcbsmpm::log::info(m); };
+      const std::filesystem::path out(bench_out);
+      if (!bench_scaling || bench_table1) {
+        wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
+                                            wcbsmpm::load_average(), ""};
+        const auto rows = wcbsmpm::run_cost_benchmark(bench_options, log_info);
+        conditions.load_after = wcbsmpm::load_average();
+        std::filesystem::create_directories(out);
+        wcbsmpm::write_file_atomically(out / "bench.csv", wcbsmpm::cost_table_csv(rows, conditions));
+        std::fputs(wcbsmpm::cost_table_text(rows).c_str(), stdout);
+      }
+      if (bench_scaling) {
+        wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
+                                            wcbsmpm::load_average(), ""};
+        const auto rows = wcbsmpm::run_scaling_benchmark(bench_options, log_info);
+        conditions.load_after = wcbsmpm::load_average();
+        std::filesystem::create_directories(out);
+        wcbsmpm::write_file_atomically(out / "scaling.csv", wcbsmpm::scaling_table_csv(rows, conditions));
+        std::fputs(wcbsmpm::scaling_table_text(rows).c_str(), stdout);
+      }
       return 0;
     } catch (const wcbsmpm::CaseError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());

@@ -51,7 +51,7 @@ const std::vector<KeySpec>& case_keys() {
       {"output.vtu_dt", "float", "s", "0", ">= 0", "VTU snapshot interval; 0 = only output.snapshot_times"},
       {"output.snapshot_times", "array of floats", "s", "[]", "each in [0, time.end]", "extra snapshot times"},
       {"output.snapshot_csv", "boolean", "-", "false", "true/false", "also write each snapshot as CSV (x, y(, z), vx, vy(, vz), speed, p, rho)"},
-      {"numerics.mass_threshold", "float", "-", "1.0e-9", "[0, 1)", "DOFs with m_I below this fraction of the smallest particle mass are empty"},
+      {"numerics.mass_threshold", "float", "-", "1.0e-4", "[0, 1)", "DOFs with m_I below this fraction of the smallest particle mass are empty (skipped: a DOF at the edge of a lone particle's support gets a_I = f_I/m_I, unbounded as m_I → 0, which can throw the particle out of the box; 1e-9 did so at q = 3, Δ = 0.01 m)"},
       {"numerics.density_bounds", "array of floats", "-", "[0.2, 5.0]", "0 <= min < 1 < max", "the run stops if ρ/ρ0 leaves this range"},
   };
   return keys;
@@ -476,7 +476,7 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
   c.snapshot_csv = r.boolean(output, "output.", "snapshot_csv", false);
 
   auto& numerics = r.table(root, "numerics");
-  c.relative_mass_threshold = r.real(numerics, "numerics.", "mass_threshold", 1.0e-9);
+  c.relative_mass_threshold = r.real(numerics, "numerics.", "mass_threshold", 1.0e-4);
   if (!(c.relative_mass_threshold >= 0.0 && c.relative_mass_threshold < 1.0))
     r.fail("numerics.mass_threshold", *numerics.get("mass_threshold"), "a fraction in [0, 1)");
   const auto bounds = r.reals(numerics, "numerics.", "density_bounds", 2, std::vector<double>{0.2, 5.0});

@@ -1,20 +1,26 @@
 // The cost study: runs the dam break per configuration and times windows of steps.
 #include "wcbsmpm/cost_benchmark.hpp"
 
-#include "wcbsmpm/case_config.hpp"
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "wcbsmpm/setup.hpp"
 #include "wcbsmpm/stepper.hpp"
-
-#include <fmt/format.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+
+#include <sched.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <unistd.h>
+#include <map>
 
 namespace wcbsmpm {
 namespace {
@@ -26,62 +32,156 @@ double resident_mib() {
   return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+/// VmHWM of /proc/self/status (MiB), 0 if the kernel does not report it.
+double peak_resident_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmHWM:  1234 kB"
+  return 0.0;
+}
+
+/// Makes VmHWM the peak of what follows rather than of the whole process (Linux ≥ 4.0; where
+/// clear_refs is not writable, VmHWM stays the process's peak so far).
+void reset_peak_resident() {
+  std::ofstream clear_refs("/proc/self/clear_refs");
+  if (clear_refs) clear_refs << "5";
+}
+
+template <typename T>
+void fnv1a(std::uint64_t& hash, const T* data, std::size_t count) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < count * sizeof(T); ++i) {
+    hash ^= bytes[i];
+    hash *= 0x100000001b3ULL;
+  }
+}
+
+template <int Dim>
+std::uint64_t state_checksum(const Particles<Dim>& particles) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  const std::size_t n = particles.n_particles();
+  fnv1a(hash, particles.x_p.data(), n);
+  fnv1a(hash, particles.v_p.data(), n);
+  fnv1a(hash, particles.rho_p.data(), n);
+  return hash;
+}
+
+/// How many steps measure() takes: untimed warm-up, then timed windows of `window` steps.
+struct StepPlan {
+  long long warm_up = 0;
+  long long timed = 1;
+  long long window = 500;
+};
+
+struct Measurement {
+  CostRow row;
+  double rss_before_setup_mib = 0.0;
+  double rss_peak_mib = 0.0;
+};
+
 template <int Dim, int Order>
-CostRow measure(const CaseConfig& config, const CostBenchmarkOptions& options) {
+Measurement measure(const CaseConfig& config, int threads, const StepPlan& plan) {
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#endif
+#ifdef __GLIBC__
+  malloc_trim(0);  // hand back the heap a previous configuration freed, or it hides this one's memory
+#endif
+  reset_peak_resident();
+  Measurement m;
+  m.rss_before_setup_mib = resident_mib();
   const auto fluid = make_fluid(config);
   auto grid = make_grid<Dim>(config);
   auto particles = make_particles<Dim>(config, grid, fluid.eos);
-  Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
-                              make_gate(config), config.relative_mass_threshold);
-  CostRow row;
+  Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid,
+                              make_vector<Dim>(config.gravity_m_per_s2), make_gate(config),
+                              config.relative_mass_threshold);
+  CostRow& row = m.row;
   row.dim = Dim;
   row.order = Order;
   row.cell_m = config.cell_size_m;
   row.n_particles = stepper.particles().n_particles();
   row.n_dofs = stepper.grid().n_dofs();
-  row.threads = options.threads;
+  row.threads = threads;
   row.paper_ms = paper_table_1_ms(Order, config.cell_size_m);
   const double dt = *config.time_step_s;
-  const auto n_steps = static_cast<long long>(std::llround(config.end_time_s / dt));
-  const int warm_up = std::min<long long>(50, n_steps / 10);
-  for (int k = 0; k < warm_up; ++k) stepper.step(dt);
+  for (long long k = 0; k < plan.warm_up; ++k) stepper.step(dt);
   row.rss_start_mib = resident_mib();
   using clock = std::chrono::steady_clock;
   std::vector<double> window_ms;
   const auto start = clock::now();
-  for (long long done = warm_up; done < n_steps;) {
-    const long long w = std::min<long long>(options.window_steps, n_steps - done);
+  for (long long done = 0; done < plan.timed;) {
+    const long long w = std::min(plan.window, plan.timed - done);
     const auto t0 = clock::now();
     for (long long k = 0; k < w; ++k) stepper.step(dt);
-    window_ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count() / static_cast<double>(w));
+    window_ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count() /
+                        static_cast<double>(w));
     done += w;
-    if (stepper.failure().failed) throw std::runtime_error(fmt::format("bench: the run failed: {}", stepper.failure().what));
+    if (stepper.failure().failed)
+      throw std::runtime_error(fmt::format("bench: the run failed: {}", stepper.failure().what));
   }
   const double total_ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
   row.rss_end_mib = resident_mib();
-  row.steps = n_steps - warm_up;
-  row.ms_per_step_mean = total_ms / static_cast<double>(std::max<long long>(1, row.steps));
+  m.rss_peak_mib = peak_resident_mib();
+  row.steps = plan.timed;
+  row.ms_per_step_mean = total_ms / static_cast<double>(row.steps);
   row.ms_per_step_first_window = window_ms.front();
   row.ms_per_step_last_window = window_ms.back();
   std::vector<double> sorted = window_ms;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  row.ms_per_step = sorted[sorted.size() / 2];
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  row.ms_per_step = *middle;
   row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
-  return row;
+  row.state_checksum = state_checksum(stepper.particles());
+  return m;
 }
 
 template <int Dim>
-CostRow measure_order(const CaseConfig& config, const CostBenchmarkOptions& options) {
+Measurement measure_order(const CaseConfig& config, int threads, const StepPlan& plan) {
   switch (config.order) {
-    case 1: return measure<Dim, 1>(config, options);
-    case 2: return measure<Dim, 2>(config, options);
-    case 3: return measure<Dim, 3>(config, options);
-    case 4: return measure<Dim, 4>(config, options);
-    default: return measure<Dim, 5>(config, options);
+    case 1: return measure<Dim, 1>(config, threads, plan);
+    case 2: return measure<Dim, 2>(config, threads, plan);
+    case 3: return measure<Dim, 3>(config, threads, plan);
+    case 4: return measure<Dim, 4>(config, threads, plan);
+    default: return measure<Dim, 5>(config, threads, plan);
   }
 }
 
+Measurement measure_case(const CaseConfig& config, int threads, const StepPlan& plan) {
+  return config.dim == 2 ? measure_order<2>(config, threads, plan) : measure_order<3>(config, threads, plan);
+}
+
+std::string conditions_header(const BenchConditions& c) {
+  return fmt::format("# git {}; machine: {}\n# load average (1, 5, 15 min) before: {}; after: {}\n",
+                     c.git_hash, c.machine, c.load_before, c.load_after);
+}
+
 }  // namespace
+
+std::string machine_description() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  // nproc's count: the CPUs this process may run on.
+  const long cores =
+      sched_getaffinity(0, sizeof(set), &set) == 0 ? CPU_COUNT(&set) : sysconf(_SC_NPROCESSORS_ONLN);
+  std::string model = "unknown CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      model = line.substr(line.find(':') + 1);
+      model.erase(0, model.find_first_not_of(" \t"));
+      break;
+    }
+  return fmt::format("{} cores ({})", cores, model);
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");  // "0.52 0.58 0.59 1/123 4567"
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return fmt::format("{} {} {}", one, five, fifteen);
+}
 
 double paper_table_1_ms(int order, double cell_m) {
   static const double table[3][3] = {{15.802, 24.296, 36.592}, {3.590, 5.890, 9.032}, {0.949, 1.636, 2.070}};
@@ -94,42 +194,217 @@ double paper_table_1_ms(int order, double cell_m) {
 
 std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
                                         const std::function<void(const std::string&)>& progress) {
-#ifdef _OPENMP
-  omp_set_num_threads(options.threads);
-#endif
   std::vector<CostRow> rows;
   for (const int dim : options.dims)
     for (const double cell : options.cells_m)
       for (const int order : options.orders) {
-        std::vector<std::string> set = {fmt::format("basis.order={}", order), fmt::format("domain.cell={}", cell),
-                                        fmt::format("time.end={}", options.end_time_s), "output.snapshot_times=[]"};
+        std::vector<std::string> set = {
+            fmt::format("basis.order={}", order), fmt::format("domain.cell={}", cell),
+            fmt::format("time.end={}", options.end_time_s), "output.snapshot_times=[]"};
         if (dim == 3) {  // the paper's set-up: one cell thick at every Δ
           set.push_back(fmt::format("domain.size=[1.61, 0.6, {}]", cell));
           set.push_back(fmt::format("block[0].max=[0.6, 0.3, {}]", cell));
         }
         const CaseConfig config = load_case(dim == 2 ? options.case_2d : options.case_3d, set);
         if (!config.time_step_s) throw CaseError("bench: the dam-break case must use a fixed time.dt");
-        progress(fmt::format("bench: {}D q = {} Δ = {} m, {} s of flow on {} thread(s)", dim, order, cell,
-                             options.end_time_s, options.threads));
-        rows.push_back(dim == 2 ? measure_order<2>(config, options) : measure_order<3>(config, options));
+        const auto n_steps = static_cast<long long>(std::llround(config.end_time_s / *config.time_step_s));
+        StepPlan plan;
+        plan.warm_up = std::min<long long>(50, n_steps / 10);
+        plan.timed = std::max<long long>(1, n_steps - plan.warm_up);
+        plan.window = options.window_steps;
+        // Thread counts innermost: the rows to compare are timed back to back, under the same load.
+        for (const int threads : options.threads) {
+          progress(fmt::format("bench: {}D q = {} Δ = {} m, {} s of flow on {} thread(s)", dim, order, cell,
+                               options.end_time_s, threads));
+          rows.push_back(measure_case(config, threads, plan).row);
+        }
       }
   return rows;
 }
 
-std::string cost_table_csv(const std::vector<CostRow>& rows, const std::string& git_hash) {
-  std::string text = fmt::format(
-      "# wcbsmpm bench: cost per step of the Lobovsky dam break (the paper's Table 1 set-up), git {}\n"
-      "# ms_per_step: median over windows of steps (wall clock, after a warm-up); ms_per_step_mean: whole span\n"
-      "# paper_ms: the paper's Table 1 (3D one cell thick, serial Intel Fortran, Xeon Gold 6226R); speedup = paper_ms / ms_per_step\n"
-      "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,ms_last_window,"
-      "ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup\n",
-      git_hash);
+std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions) {
+  std::string text =
+      "# wcbsmpm bench: cost per step of the Lobovsky dam break (the paper's Table 1 set-up)\n" +
+      conditions_header(conditions) +
+      "# ms_per_step: median over windows of steps (wall clock, after a warm-up);\n"
+      "# ms_per_step_mean: the whole measured span / steps\n"
+      "# paper_ms: the paper's Table 1 (3D one cell thick, serial Intel Fortran, Xeon Gold 6226R); "
+      "speedup = paper_ms / ms_per_step\n"
+      "# state_checksum: FNV-1a of the final particle positions, velocities and densities (equal on every "
+      "thread count when the results are bit-identical)\n"
+      "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
+      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum\n";
   for (const auto& r : rows)
-    text += fmt::format("{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g}\n", r.dim, r.order,
-                        r.cell_m, r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ms_per_step_mean,
-                        r.ms_per_step_first_window, r.ms_per_step_last_window, r.ns_per_particle_step, r.rss_start_mib,
-                        r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0);
+    text += fmt::format(
+        "{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g},{:016x}\n", r.dim,
+        r.order, r.cell_m, r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ms_per_step_mean,
+        r.ms_per_step_first_window, r.ms_per_step_last_window, r.ns_per_particle_step, r.rss_start_mib,
+        r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum);
   return text;
+}
+
+std::string cost_table_text(const std::vector<CostRow>& rows) {
+  bool several_thread_counts = false;
+  for (const auto& r : rows)
+    several_thread_counts = several_thread_counts || r.threads != rows.front().threads;
+  std::string table = fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10} {:>10} {:>8}", "dim", "order", "cell",
+                                  "particles", "threads", "ms/step", "paper ms", "speedup");
+  if (several_thread_counts) table += fmt::format(" {:>20} {:>14}", "speed-up vs 1 thread", "same as 1 thr.");
+  table += "\n";
+  for (const auto& r : rows) {
+    table += fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10.4f} {:>10} {:>8}", r.dim, r.order, r.cell_m,
+                         r.n_particles, r.threads, r.ms_per_step,
+                         r.paper_ms > 0 ? fmt::format("{:.3f}", r.paper_ms) : "-",
+                         r.paper_ms > 0 ? fmt::format("{:.1f}x", r.paper_ms / r.ms_per_step) : "-");
+    if (several_thread_counts) {
+      const auto serial = std::find_if(rows.begin(), rows.end(), [&r](const CostRow& s) {
+        return s.threads == 1 && s.dim == r.dim && s.order == r.order &&
+               std::abs(s.cell_m - r.cell_m) < 1e-12;
+      });
+      const bool compare = r.threads > 1 && serial != rows.end();
+      table += fmt::format(
+          " {:>20} {:>14}", compare ? fmt::format("{:.2f}x", serial->ms_per_step / r.ms_per_step) : "-",
+          compare ? (serial->state_checksum == r.state_checksum ? "bit-identical" : "DIFFERENT") : "-");
+    }
+    table += "\n";
+  }
+  return table;
+}
+
+std::size_t count_particles(const CaseConfig& config) {
+  const auto fluid = make_fluid(config);
+  if (config.dim == 2) return make_particles<2>(config, make_grid<2>(config), fluid.eos).n_particles();
+  return make_particles<3>(config, make_grid<3>(config), fluid.eos).n_particles();
+}
+
+double scaling_factor(double target_particles, std::size_t base_particles) {
+  return std::sqrt(target_particles / static_cast<double>(base_particles));
+}
+
+CaseConfig scaled_dambreak_case(const CaseConfig& base, double scale, long long steps) {
+  if (!base.time_step_s) throw CaseError("bench: the scaling study needs a case with a fixed time.dt");
+  CaseConfig c = base;
+  for (int a = 0; a < 2; ++a) {  // x and y only: a 3D one-cell-thick case stays one cell thick
+    const auto i = static_cast<std::size_t>(a);
+    c.domain_size_m[i] *= scale;
+    for (auto& block : c.blocks) {
+      block.min_m[i] *= scale;
+      block.max_m[i] *= scale;
+    }
+  }
+  c.gate_x_m *= scale;
+  c.reference_height_m *= scale;
+  c.gauges.clear();
+  c.snapshot_times_s.clear();
+  c.snapshot_interval_s = 0.0;
+  c.end_time_s = static_cast<double>(steps) * *c.time_step_s;
+  c.source = fmt::format("{} (scaled ×{:.4g})", base.source, scale);
+  return c;
+}
+
+std::vector<std::string> scaled_case_overrides(const CaseConfig& scaled) {
+  const auto list = [](const std::vector<double>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); };
+  std::vector<std::string> set = {fmt::format("domain.size={}", list(scaled.domain_size_m)), "gauge=[]",
+                                  "output.snapshot_times=[]", "output.vtu_dt=0.0",
+                                  fmt::format("time.end={}", scaled.end_time_s),
+                                  fmt::format("reference.h0={}", scaled.reference_height_m)};
+  for (std::size_t b = 0; b < scaled.blocks.size(); ++b) {
+    set.push_back(fmt::format("block[{}].min={}", b, list(scaled.blocks[b].min_m)));
+    set.push_back(fmt::format("block[{}].max={}", b, list(scaled.blocks[b].max_m)));
+  }
+  if (scaled.has_gate) set.push_back(fmt::format("gate.x={}", scaled.gate_x_m));
+  return set;
+}
+
+std::vector<ScalingRow> run_scaling_benchmark(const CostBenchmarkOptions& options,
+                                              const std::function<void(const std::string&)>& progress) {
+  StepPlan plan;
+  plan.warm_up = 50;
+  plan.timed = options.scaling_steps;
+  plan.window = std::max<long long>(1, options.scaling_steps / 10);  // a median over 10 windows
+  const auto base_set = [](int order) {
+    return std::vector<std::string>{fmt::format("basis.order={}", order),
+                                    fmt::format("domain.cell={}", scaling_cell_m),
+                                    "output.snapshot_times=[]"};
+  };
+  const std::size_t base_particles =
+      count_particles(load_case(options.case_2d, base_set(options.orders.front())));
+  if (base_particles == 0) throw CaseError(fmt::format("bench: {} has no particles", options.case_2d));
+  std::vector<ScalingRow> rows;
+  for (const double target : options.scaling_particles) {
+    const double scale = scaling_factor(target, base_particles);
+    for (const int order : options.orders) {
+      const CaseConfig base = load_case(options.case_2d, base_set(order));
+      const CaseConfig config = scaled_dambreak_case(base, scale, plan.warm_up + plan.timed);
+      // The rules of the case file (block inside the box, particle and DOF limits) hold for the scaled case.
+      std::vector<std::string> set = base_set(order);
+      for (auto& s : scaled_case_overrides(config)) set.push_back(std::move(s));
+      load_case(options.case_2d, set);
+      for (const int threads : options.threads) {
+        progress(fmt::format("bench --scaling: {} particles (box ×{:.3g}), q = {}, {} steps on {} thread(s)",
+                             fmt::format("{:.0f}", target), scale, order, plan.timed, threads));
+        const Measurement m = measure_case(config, threads, plan);
+        ScalingRow r;
+        r.scale = scale;
+        r.order = order;
+        r.n_particles = m.row.n_particles;
+        r.n_dofs = m.row.n_dofs;
+        r.threads = threads;
+        r.steps = m.row.steps;
+        r.ms_per_step = m.row.ms_per_step;
+        r.ns_per_particle_step = m.row.ns_per_particle_step;
+        r.rss_start_mib = m.row.rss_start_mib;
+        r.rss_end_mib = m.row.rss_end_mib;
+        r.rss_peak_mib = m.rss_peak_mib;
+        r.bytes_per_particle = (m.row.rss_end_mib - m.rss_before_setup_mib) * 1024.0 * 1024.0 /
+                               static_cast<double>(m.row.n_particles);
+        rows.push_back(r);
+      }
+    }
+  }
+  return rows;
+}
+
+std::string scaling_table_csv(const std::vector<ScalingRow>& rows, const BenchConditions& conditions) {
+  std::string text =
+      "# wcbsmpm bench --scaling: cost per particle per step as the 2D dam break's box grows (Δ = 0.02 m)\n" +
+      conditions_header(conditions) +
+      "# scale: box, water block and gate x are scale × the case's (Δ, particles per cell, Δt kept)\n"
+      "# ms_per_step: median over windows of steps (wall clock, after a warm-up)\n"
+      "# rss_peak_mib: VmHWM of the configuration; bytes_per_particle: (rss_end − RSS before the state was "
+      "built) / n_particles\n"
+      "scale,order,n_particles,n_dofs,threads,steps,ms_per_step,ns_per_particle_step,"
+      "rss_start_mib,rss_end_mib,rss_peak_mib,bytes_per_particle\n";
+  for (const auto& r : rows)
+    text += fmt::format("{:.6g},{},{},{},{},{},{:.6g},{:.6g},{:.4g},{:.4g},{:.4g},{:.4g}\n", r.scale, r.order,
+                        r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ns_per_particle_step,
+                        r.rss_start_mib, r.rss_end_mib, r.rss_peak_mib, r.bytes_per_particle);
+  return text;
+}
+
+std::string scaling_table_text(const std::vector<ScalingRow>& rows) {
+  std::string table = fmt::format("{:>7} {:>5} {:>7} {:>9} {:>9} {:>10} {:>12} {:>9} {:>9} {:>9} {:>10}\n",
+                                  "scale", "order", "threads", "particles", "DOFs", "ms/step", "ns/(p·step)",
+                                  "RSS0 MiB", "RSS1 MiB", "peak MiB", "B/particle");
+  for (const auto& r : rows)
+    table += fmt::format(
+        "{:>7.3f} {:>5} {:>7} {:>9} {:>9} {:>10.4f} {:>12.1f} {:>9.1f} {:>9.1f} {:>9.1f} {:>10.0f}\n",
+        r.scale, r.order, r.threads, r.n_particles, r.n_dofs, r.ms_per_step, r.ns_per_particle_step,
+        r.rss_start_mib, r.rss_end_mib, r.rss_peak_mib, r.bytes_per_particle);
+  // The target: ns per particle-step flat within ±25 % over the levels.
+  std::map<std::pair<int, int>, std::vector<const ScalingRow*>> by_order_threads;
+  for (const auto& r : rows) by_order_threads[{r.order, r.threads}].push_back(&r);
+  for (const auto& [key, levels] : by_order_threads) {
+    const auto [lo, hi] = std::minmax_element(levels.begin(), levels.end(), [](const auto* a, const auto* b) {
+      return a->ns_per_particle_step < b->ns_per_particle_step;
+    });
+    table += fmt::format(
+        "q = {}, {} thread(s): ns per particle-step max/min = {:.2f} over {} level(s) "
+        "({} to {} particles)\n",
+        key.first, key.second, (*hi)->ns_per_particle_step / (*lo)->ns_per_particle_step, levels.size(),
+        levels.front()->n_particles, levels.back()->n_particles);
+  }
+  return table;
 }
 
 }  // namespace wcbsmpm

@@ -40,10 +40,16 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
 
 template <int Dim>
 void Grid<Dim>::clear() {
-  std::fill(m_I.begin(), m_I.end(), 0.0);
-  std::fill(mv_I.begin(), mv_I.end(), Vec<Dim>::Zero());
-  std::fill(f_I.begin(), f_I.end(), Vec<Dim>::Zero());
-  std::fill(mv_bar_I.begin(), mv_bar_I.end(), Vec<Dim>::Zero());
+  // In parallel: a serial clear is a tenth of a 2-thread step at Δ = 0.01 m.
+  const auto n = static_cast<std::ptrdiff_t>(n_dofs());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto I = static_cast<std::size_t>(i);
+    m_I[I] = 0.0;
+    mv_I[I].setZero();
+    f_I[I].setZero();
+    mv_bar_I[I].setZero();
+  }
 }
 
 template <int Dim>

@@ -131,7 +131,7 @@ TYPED_TEST(WallQuadrature, SecondAndThirdDofFromWallAreFarFromZeroOnlyForCubic) 
 TYPED_TEST(WallQuadrature, HydrostaticStressPushesTheDofNextToTheWallOnlyForCubic) {
   constexpr int q = TypeParam::value;
   Layout<q> layout(column(q, 2, "uniform"));
-  StripSchedule schedule(layout.grid.n_cells(0), q);
+  StripSchedule schedule(layout.grid, q);
   schedule.build(layout.weights);
   const Vec<2> no_gravity = Vec<2>::Zero();
   particles_to_grid(layout.particles, layout.weights, schedule, no_gravity, layout.grid);

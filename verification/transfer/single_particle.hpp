@@ -109,7 +109,7 @@ struct OneParticle {
   Grid<Dim> grid{box_size<Dim>(), box_cells<Dim>(), Order};
   TensorBasis<Dim, Order> basis{grid.knot_vectors()};
   SlipWalls<Dim> walls{grid};
-  StripSchedule schedule{grid.n_cells(0), Order};
+  StripSchedule schedule{grid, Order};
   Particles<Dim> particles;
   std::vector<ParticleWeights<Dim, Order>> weights;
 

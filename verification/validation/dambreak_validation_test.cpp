@@ -40,9 +40,9 @@ class Runs {
 /// Tolerance checks that this solver misses: findings (issue 4 note, the report's tolerance
 /// table), not failures to hide. Each is asserted strictly the other way round, so that a
 /// change that meets the bound fails here and the entry, the note and the report are updated.
-/// Measured at Δ = 0.02 m (2026-12-16): front RMS q2 0.112, q3 0.141; arrival q3 −0.137 T*;
-/// H4 pre-reflection RMS q3 0.071/0.075 (the leading edge of the q = 3 reflected bore is at H4 by
-/// T* = 5.47, inside the window [0, 5.5]; the ledger's reflected-arrival metric gives 5.53).
+/// Measured at Δ = 0.02 m (2026-12-16): front RMS q2 0.112, q3 0.141; arrival q3 −0.137 T*.
+/// (q = 3 H4 pre-reflection RMS was 0.071 with numerics.mass_threshold = 1e-9: small-mass DOFs
+/// sped up the reflected bore; with the default 1e-4 it is 0.018 and the check passes.)
 /// Why: a front one particle thick runs ahead on the free-slip bed from T* ≈ 1 (late mean
 /// ΔL* +0.14 at q2), which a bed with friction does not do; c = 200 m/s changes L* by < 0.003
 /// and the q = 3 Gauss placement of the wall-quadrature fix makes the front faster still.
@@ -51,7 +51,7 @@ struct KnownFinding {
   int order;
 };
 const std::vector<KnownFinding> known_findings = {
-    {"front_rms", 2}, {"front_rms", 3}, {"front_arrival", 3}, {"gauge_rms_pre_reflection H4", 3}};
+    {"front_rms", 2}, {"front_rms", 3}, {"front_arrival", 3}};
 
 bool is_known_finding(const std::string& check, int order) {
   for (const auto& f : known_findings)

@@ -76,7 +76,7 @@ struct CaseConfig {
   double snapshot_interval_s = 0.0;   ///< 0: no periodic snapshots
   std::vector<double> snapshot_times_s;
   bool snapshot_csv = false;          ///< also write each snapshot as CSV (for plotting)
-  double relative_mass_threshold = 1.0e-9;
+  double relative_mass_threshold = 1.0e-4;
   double min_density_ratio = 0.2;     ///< stop if ρ/ρ0 leaves [min, max]
   double max_density_ratio = 5.0;
 

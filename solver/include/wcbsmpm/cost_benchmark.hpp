@@ -1,6 +1,10 @@
-// The cost study of the paper's Table 1: ms per step of the dam break by order, cell size and dimension.
+// The cost study of the paper's Table 1: ms per step of the dam break by order, cell size and dimension,
+// the speed-up on more threads, and the cost per particle as the 2D box grows (the scaling study).
 #pragma once
 
+#include "wcbsmpm/case_config.hpp"
+
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,8 +18,11 @@ struct CostBenchmarkOptions {
   std::vector<int> orders{1, 2, 3};
   std::vector<double> cells_m{0.04, 0.02, 0.01};
   double end_time_s = 0.2;                   ///< simulated time per configuration (s)
-  int threads = 1;
+  std::vector<int> threads{1};               ///< every configuration is timed once per count, in this order
   int window_steps = 500;                    ///< steps per timing window
+  /// Scaling study: target particle counts (2D box scaled at Δ = 0.02 m), timed steps per level.
+  std::vector<double> scaling_particles{1e3, 1e4, 1e5, 1e6};
+  long long scaling_steps = 300;
 };
 
 /// One configuration's measured cost.
@@ -35,18 +42,84 @@ struct CostRow {
   double rss_start_mib = 0.0;     ///< resident memory after set-up
   double rss_end_mib = 0.0;       ///< resident memory at the end of the run
   double paper_ms = 0.0;          ///< the paper's Table 1 (3D, serial Fortran), 0 if not tabulated
+  /// FNV-1a of the final particle positions, velocities and densities: equal on every thread count
+  /// when the results are bit-identical.
+  std::uint64_t state_checksum = 0;
 };
+
+/// One level of the scaling study.
+struct ScalingRow {
+  double scale = 1.0;             ///< k: box, water block and gate x are k times the case's
+  int order = 2;
+  std::size_t n_particles = 0;
+  std::size_t n_dofs = 0;
+  int threads = 1;
+  long long steps = 0;            ///< timed steps (after the warm-up)
+  double ms_per_step = 0.0;       ///< median over the timing windows (wall clock)
+  double ns_per_particle_step = 0.0;
+  double rss_start_mib = 0.0;     ///< after set-up and warm-up
+  double rss_end_mib = 0.0;
+  double rss_peak_mib = 0.0;      ///< VmHWM of /proc/self/status
+  double bytes_per_particle = 0.0;  ///< (rss_end − resident memory before the state was built) / particles
+};
+
+/// Where and when the timings were taken (printed in the '#' header of the CSV files).
+struct BenchConditions {
+  std::string git_hash;
+  std::string machine;            ///< "N cores (CPU model)"
+  std::string load_before;        ///< the three load averages of /proc/loadavg
+  std::string load_after;
+};
+
+/// nproc and the CPU model of /proc/cpuinfo, e.g. "2 cores (AMD EPYC)".
+std::string machine_description();
+/// The 1-, 5- and 15-minute load averages of /proc/loadavg.
+std::string load_average();
 
 /// The paper's Table 1 (SPEC §5): ms of CPU per step, serial Intel Fortran on a
 /// Xeon Gold 6226R, 3D one cell thick, 2×2×2 particles per cell. 0 when the
 /// cell size is not in the table.
 double paper_table_1_ms(int order, double cell_m);
 
-/// Run every configuration; progress(message) is called before each.
+/// Run every configuration of Table 1 (dims × cells × orders × threads, threads innermost);
+/// progress(message) is called before each.
 std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
                                         const std::function<void(const std::string&)>& progress);
 
 /// bench.csv: a '#' header block, then dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,...
-std::string cost_table_csv(const std::vector<CostRow>& rows, const std::string& git_hash);
+std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
+
+/// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
+/// over the 1-thread row of the same configuration (ratio of the medians) and whether the results match.
+std::string cost_table_text(const std::vector<CostRow>& rows);
+
+/// The cell size of the scaling study (the case's Δ = 0.02 m; Δ, ppc and Δt are never scaled).
+inline constexpr double scaling_cell_m = 0.02;
+
+/// Particles the solver builds for config (it builds them: the exact count, rounding included).
+std::size_t count_particles(const CaseConfig& config);
+
+/// k = √(target / base): in 2D (and 3D one cell thick) the particle count grows with the area.
+double scaling_factor(double target_particles, std::size_t base_particles);
+
+/// The scaling study's case: base with the box, the water blocks, the gate x and the reference height
+/// scaled by scale in x and y (z, the 3D thickness, is kept); Δ, ppc, Δt kept; gauges dropped (a
+/// smaller box may not hold them, and the bench does not probe); no snapshots; time.end = steps·Δt.
+/// base must use a fixed Δt.
+CaseConfig scaled_dambreak_case(const CaseConfig& base, double scale, long long steps);
+
+/// The --set overrides that turn base's case file into scaled (as made by scaled_dambreak_case), so
+/// that load_case(file, base overrides + these) checks it against every rule of the case file.
+std::vector<std::string> scaled_case_overrides(const CaseConfig& scaled);
+
+/// The scaling study: per target count (in the order given), per order, per thread count.
+std::vector<ScalingRow> run_scaling_benchmark(const CostBenchmarkOptions& options,
+                                              const std::function<void(const std::string&)>& progress);
+
+/// scaling.csv: a '#' header block, then scale,order,n_particles,n_dofs,threads,steps,ms_per_step,...
+std::string scaling_table_csv(const std::vector<ScalingRow>& rows, const BenchConditions& conditions);
+
+/// The table printed on stdout, then per order and thread count max/min of ns per particle-step.
+std::string scaling_table_text(const std::vector<ScalingRow>& rows);
 
 }  // namespace wcbsmpm

@@ -46,7 +46,7 @@ class Stepper {
         checks_(checks),
         basis_(grid_.knot_vectors()),
         walls_(grid_),
-        schedule_(grid_.n_cells(0), Order),
+        schedule_(grid_, Order),
         weights_(particles_.n_particles()) {
     double m_min = std::numeric_limits<double>::infinity();
     for (const double m : particles_.m_p) m_min = std::min(m_min, m);

@@ -1,0 +1,154 @@
+// `wcbsmpm bench`'s set-up, not its timings (performance is never asserted in tests): the scaled case of
+// the scaling study and the layout of bench.csv and of the printed table.
+#include "wcbsmpm/cost_benchmark.hpp"
+#include "wcbsmpm/setup.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using wcbsmpm::CaseConfig;
+
+const std::string case_2d = std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300.toml";
+const std::vector<std::string> base_set = {"domain.cell=0.02", "output.snapshot_times=[]"};
+constexpr long long steps = 350;  // the default warm-up + --scaling-steps
+
+CaseConfig base_case() { return wcbsmpm::load_case(case_2d, base_set); }
+
+TEST(ScalingCase, BaseIsTheUnscaledCaseAtTwoCentimetres) {
+  const CaseConfig base = base_case();
+  EXPECT_EQ(base.cell_size_m, wcbsmpm::scaling_cell_m);
+  // N0 of `wcbsmpm bench --help`: 60 × 30 particles (2×2 per cell, 0.6 m × 0.3 m).
+  EXPECT_EQ(wcbsmpm::count_particles(base), 1800u);
+}
+
+class ScaledToTarget : public ::testing::TestWithParam<double> {};
+
+TEST_P(ScaledToTarget, HasTheTargetCountWithinWholeCells) {
+  const double target = GetParam();
+  const CaseConfig base = base_case();
+  const double k = wcbsmpm::scaling_factor(target, wcbsmpm::count_particles(base));
+  const CaseConfig scaled = wcbsmpm::scaled_dambreak_case(base, k, steps);
+  // Box and block round to whole cells and particle rows per axis: an error of order 1/√N, under 5 % for
+  // N ≥ 1e3.
+  EXPECT_NEAR(static_cast<double>(wcbsmpm::count_particles(scaled)), target, 0.05 * target);
+}
+
+TEST_P(ScaledToTarget, KeepsCellParticlesPerCellAndTimeStep) {
+  const CaseConfig base = base_case();
+  const double k = wcbsmpm::scaling_factor(GetParam(), wcbsmpm::count_particles(base));
+  const CaseConfig scaled = wcbsmpm::scaled_dambreak_case(base, k, steps);
+  EXPECT_EQ(scaled.dim, 2);
+  EXPECT_EQ(scaled.cell_size_m, base.cell_size_m);
+  EXPECT_EQ(*scaled.time_step_s, *base.time_step_s);
+  ASSERT_EQ(scaled.blocks.size(), base.blocks.size());
+  for (std::size_t b = 0; b < base.blocks.size(); ++b)
+    EXPECT_EQ(scaled.blocks[b].particles_per_cell, base.blocks[b].particles_per_cell);
+  EXPECT_DOUBLE_EQ(scaled.end_time_s, static_cast<double>(steps) * *base.time_step_s);
+  // One factor for box, water and gate: the same dam break, only larger or smaller.
+  EXPECT_DOUBLE_EQ(scaled.domain_size_m[0] / base.domain_size_m[0], k);
+  EXPECT_DOUBLE_EQ(scaled.domain_size_m[1] / base.domain_size_m[1], k);
+  EXPECT_DOUBLE_EQ(scaled.blocks[0].max_m[0] / base.blocks[0].max_m[0], k);
+  EXPECT_DOUBLE_EQ(scaled.blocks[0].max_m[1] / base.blocks[0].max_m[1], k);
+  EXPECT_DOUBLE_EQ(scaled.gate_x_m / base.gate_x_m, k);
+}
+
+TEST_P(ScaledToTarget, LiesInsideItsBox) {
+  const CaseConfig base = base_case();
+  const double k = wcbsmpm::scaling_factor(GetParam(), wcbsmpm::count_particles(base));
+  const CaseConfig scaled = wcbsmpm::scaled_dambreak_case(base, k, steps);
+  EXPECT_TRUE(scaled.gauges.empty());
+  EXPECT_TRUE(scaled.snapshot_times_s.empty());
+  ASSERT_TRUE(scaled.has_gate);
+  EXPECT_GT(scaled.gate_x_m, 0.0);
+  EXPECT_LT(scaled.gate_x_m, scaled.domain_size_m[0]);
+  const auto fluid = wcbsmpm::make_fluid(scaled);
+  const auto grid = wcbsmpm::make_grid<2>(scaled);
+  const auto particles = wcbsmpm::make_particles<2>(scaled, grid, fluid.eos);
+  ASSERT_GT(particles.n_particles(), 0u);
+  for (const auto& x : particles.x_p)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_GT(x[a], 0.0);
+      ASSERT_LT(x[a], scaled.domain_size_m[static_cast<std::size_t>(a)]);
+    }
+  // Behind the gate: the gate holds the water at t = 0 as in the unscaled case.
+  for (const auto& x : particles.x_p) ASSERT_LT(x[0], scaled.gate_x_m);
+}
+
+TEST_P(ScaledToTarget, LoadsAndValidatesAsACaseFile) {
+  const CaseConfig base = base_case();
+  const double k = wcbsmpm::scaling_factor(GetParam(), wcbsmpm::count_particles(base));
+  const CaseConfig scaled = wcbsmpm::scaled_dambreak_case(base, k, steps);
+  std::vector<std::string> set = base_set;
+  for (const auto& s : wcbsmpm::scaled_case_overrides(scaled)) set.push_back(s);
+  CaseConfig loaded;
+  ASSERT_NO_THROW(loaded = wcbsmpm::load_case(case_2d, set));
+  // The overrides describe the struct exactly (shortest round-trip numbers).
+  EXPECT_EQ(loaded.domain_size_m, scaled.domain_size_m);
+  ASSERT_EQ(loaded.blocks.size(), scaled.blocks.size());
+  for (std::size_t b = 0; b < scaled.blocks.size(); ++b) {
+    EXPECT_EQ(loaded.blocks[b].min_m, scaled.blocks[b].min_m);
+    EXPECT_EQ(loaded.blocks[b].max_m, scaled.blocks[b].max_m);
+  }
+  EXPECT_EQ(loaded.gate_x_m, scaled.gate_x_m);
+  EXPECT_EQ(loaded.gate_speed_m_per_s, scaled.gate_speed_m_per_s);
+  EXPECT_EQ(loaded.reference_height_m, scaled.reference_height_m);
+  EXPECT_EQ(loaded.end_time_s, scaled.end_time_s);
+  EXPECT_TRUE(loaded.gauges.empty());
+  EXPECT_EQ(wcbsmpm::count_particles(loaded), wcbsmpm::count_particles(scaled));
+}
+
+std::string level_name(const ::testing::TestParamInfo<double>& level) {
+  return "N" + std::to_string(static_cast<long>(level.param));
+}
+
+// The default levels of --scaling-particles.
+INSTANTIATE_TEST_SUITE_P(DefaultLevels, ScaledToTarget, ::testing::Values(1e3, 1e4, 1e5, 1e6), level_name);
+
+TEST(ScalingCase, ScaleOneIsTheCaseItself) {
+  const CaseConfig base = base_case();
+  const CaseConfig same = wcbsmpm::scaled_dambreak_case(base, 1.0, steps);
+  EXPECT_EQ(same.domain_size_m, base.domain_size_m);
+  EXPECT_EQ(same.blocks[0].min_m, base.blocks[0].min_m);
+  EXPECT_EQ(same.blocks[0].max_m, base.blocks[0].max_m);
+  EXPECT_EQ(same.gate_x_m, base.gate_x_m);
+  EXPECT_EQ(wcbsmpm::count_particles(same), wcbsmpm::count_particles(base));
+}
+
+wcbsmpm::CostRow row(int threads, double ms, std::uint64_t checksum) {
+  wcbsmpm::CostRow r;
+  r.dim = 3;
+  r.order = 2;
+  r.cell_m = 0.01;
+  r.n_particles = 38640;
+  r.threads = threads;
+  r.ms_per_step = ms;
+  r.paper_ms = wcbsmpm::paper_table_1_ms(2, 0.01);
+  r.state_checksum = checksum;
+  return r;
+}
+
+TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
+  const std::string csv =
+      wcbsmpm::cost_table_csv({row(1, 4.0, 7), row(2, 2.0, 7)}, {"abc", "2 cores", "", ""});
+  const std::string columns =
+      "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
+      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup";
+  EXPECT_NE(csv.find("\n" + columns), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n3,2,0.01,38640,0,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
+}
+
+TEST(BenchTable, ShowsTheSpeedUpOverOneThreadOnlyWithSeveralThreadCounts) {
+  EXPECT_EQ(wcbsmpm::cost_table_text({row(1, 4.0, 7)}).find("speed-up vs 1 thread"), std::string::npos);
+  const std::string table = wcbsmpm::cost_table_text({row(1, 4.0, 7), row(2, 2.5, 7), row(2, 2.0, 8)});
+  EXPECT_NE(table.find("speed-up vs 1 thread"), std::string::npos) << table;
+  EXPECT_NE(table.find("1.60x"), std::string::npos) << table;
+  EXPECT_NE(table.find("bit-identical"), std::string::npos) << table;
+  EXPECT_NE(table.find("DIFFERENT"), std::string::npos) << table;
+}
+
+}  // namespace
