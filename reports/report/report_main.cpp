@@ -4,6 +4,7 @@
 #include "report/markdown_report.hpp"
 #include "report/report_document.hpp"
 #include "report/report_inputs.hpp"
+#include "wcbsmpm/output.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -17,17 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace r = wcbsmpm::report;
-
-/// Writes text to path via a temporary file and a rename.
-void write_file(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
-  {
-    std::ofstream out(part, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + part.string());
-  }
-  fs::rename(part, path);
-}
 
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -71,12 +61,12 @@ int main(int argc, char** argv) {
     const fs::path out(out_dir);
     if (figure_data) {
       fs::create_directories(out / "figures" / "data");
-      write_file(out / "figures" / "data" / "sensitivity.csv", r::sensitivity_csv(doc));
+      wcbsmpm::write_file_atomically(out / "figures" / "data" / "sensitivity.csv", r::sensitivity_csv(doc));
       return 0;
     }
-    write_file(out / "metrics.json", doc.dump(2) + "\n");
-    write_file(out / "index.html", r::render_html(doc));
-    write_file(out / "report.md", r::render_markdown(doc));
+    wcbsmpm::write_file_atomically(out / "metrics.json", doc.dump(2) + "\n");
+    wcbsmpm::write_file_atomically(out / "index.html", r::render_html(doc));
+    wcbsmpm::write_file_atomically(out / "report.md", r::render_markdown(doc));
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

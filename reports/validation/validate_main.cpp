@@ -4,6 +4,7 @@
 #include "validation/dambreak_metrics.hpp"
 #include "validation/experiment.hpp"
 #include "validation/run_folder.hpp"
+#include "wcbsmpm/output.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,17 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace v = wcbsmpm::validation;
-
-/// Writes text to path via a temporary file and a rename (no half-written file on failure).
-void write_file(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
-  {
-    std::ofstream out(part, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + part.string());
-  }
-  fs::rename(part, path);
-}
 
 }  // namespace
 
@@ -82,9 +72,9 @@ int main(int argc, char** argv) {
     c["claims"] = v::to_json(claims);
 
     fs::create_directories(out_dir);
-    write_file(fs::path(out_dir) / "metrics.json", m.dump(2) + "\n");
-    write_file(fs::path(out_dir) / "claims.json", c.dump(2) + "\n");
-    write_file(fs::path(out_dir) / "claims.md", v::claims_markdown(claims, metrics, scatter, arrival));
+    wcbsmpm::write_file_atomically(fs::path(out_dir) / "metrics.json", m.dump(2) + "\n");
+    wcbsmpm::write_file_atomically(fs::path(out_dir) / "claims.json", c.dump(2) + "\n");
+    wcbsmpm::write_file_atomically(fs::path(out_dir) / "claims.md", v::claims_markdown(claims, metrics, scatter, arrival));
     if (!quiet)
       for (const auto& cl : claims) fmt::print("{} {}: {}\n", cl.id, v::to_string(cl.verdict), cl.summary);
   } catch (const std::exception& e) {
