@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The README's test command: install dependencies, build (Release), run the whole ctest suite, then the
-# unit, transfer, hydrostatic and reliability labels under ASan + UBSan and the case-loader fuzzer for 60 s.
+# The README's test command: install dependencies, build (Release), run the whole ctest suite, then
+# ci/sanitize.sh (ASan + UBSan) and the case-loader fuzzer for 60 s (ci/fuzz.sh).
 # Usage: ci/test.sh [--fast] [CTEST ARGS...]   (--fast: the Release ctest only; arguments go to that ctest)
-# About 25 minutes on a fresh 2-core machine (installs ≈ 2, Release build ≈ 5, ctest ≈ 5, sanitizer build and
-# labels ≈ 11, fuzzer ≈ 2).
+# About 27 minutes on a fresh 2-core machine (installs ≈ 2, Release build ≈ 5, ctest ≈ 3.5, sanitizer build and
+# tests ≈ 14, fuzzer ≈ 3; measured 2026-12-16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0

@@ -10,7 +10,7 @@
 #   --convergence  folder of the convergence tables (default BUILD/verification/runs/convergence,
 #                  written by `ctest -L convergence`; the report says "not yet measured" without it)
 # The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, five sensitivity variants (q = 2,
-# Δ = 0.02 m) and the cost benchmark: about 15 minutes on 2 cores. A case is re-run only if its
+# Δ = 0.02 m) and the cost benchmark: 12 minutes on 2 cores (measured). A case is re-run only if its
 # inputs or the solver binary changed since its last completed run (a stamp in each run folder).
 # Writes OUT/index.html, OUT/report.md, OUT/metrics.json, OUT/figures/, OUT/runs/, OUT/bench/, OUT/validation/.
 set -euo pipefail
