@@ -10,6 +10,7 @@ endif()
 
 option(WCBSMPM_BUILD_TESTS "Build the verification suite" ON)
 option(WCBSMPM_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(WCBSMPM_SANITIZER_SIZED "Shorter runs for the hydrostatic label (the sanitizer build; verification/README.md)" OFF)
 option(WCBSMPM_FUZZ "Build the libFuzzer target of the case loader (clang)" OFF)
 
 # Every dependency is a Debian package (ci/install_deps.sh); nothing is downloaded.

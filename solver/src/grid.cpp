@@ -40,9 +40,10 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
 
 template <int Dim>
 void Grid<Dim>::clear() {
-  // In parallel: a serial clear is a tenth of a 2-thread step at Δ = 0.01 m.
+  // Shared out over the calling region's threads: a serial clear is a tenth
+  // of a 2-thread step at Δ = 0.01 m.
   const auto n = static_cast<std::ptrdiff_t>(n_dofs());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     m_I[I] = 0.0;

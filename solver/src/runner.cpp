@@ -70,7 +70,15 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const fs::path out = options.out_dir;
   fs::create_directories(out / "snapshots");
   for (const char* stale : {"probes.csv", "probes.partial.csv", "particles.pvd", "manifest.json"}) fs::remove(out / stale);
-  if (!restarting) fs::remove(out / "checkpoint.bin");
+  if (!restarting) {
+    // A new run: the snapshots of an earlier run in this folder would mix with this one's.
+    fs::remove(out / "checkpoint.bin");
+    for (const auto& entry : fs::directory_iterator(out / "snapshots")) {
+      const std::string name = entry.path().filename().string();
+      const std::string ext = entry.path().extension().string();
+      if ((name.rfind("particles_", 0) == 0 || name == "failure.vtu") && (ext == ".vtu" || ext == ".csv")) fs::remove(entry.path());
+    }
+  }
 
   const double g = std::abs(config.gravity_m_per_s2[1]);
   const double h0 = config.reference_height_m;

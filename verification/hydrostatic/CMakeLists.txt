@@ -2,10 +2,28 @@
 #
 # Each run is a CTest fixture (the CLI, once); the gtest checks read its
 # probes.csv, manifest.json and the CSV snapshots at t = 0 and 0.5 s.
-set(_snap output.snapshot_times=[0,0.5] output.snapshot_csv=true)
+#
+# Sanitizer-sized (WCBSMPM_SANITIZER_SIZED, set by the debug-asan preset): ASan + UBSan make the solver about 16
+# times slower (q = 1, Δ = 0.04 m column: 1.5 s Release, 24.6 s sanitised), and the full label would take about
+# 28 min on 2 cores. That build runs every check of the label, with the same tolerances, on shorter runs: the
+# column to 0.1 s (8 acoustic periods 4h/c) instead of 0.5 s, Δ = 0.04 and 0.02 m (no 0.01 m), and the
+# settling start to 0.5 s instead of 2 s. The checks read the end time and the cells from the definitions below.
+if(WCBSMPM_SANITIZER_SIZED)
+  set(_column_end 0.1)
+  set(_settling_end 0.5)
+  set(_cells 004 002)
+  set(_finest_cell 0.02)
+else()
+  set(_column_end 0.5)
+  set(_settling_end 2.0)
+  set(_cells 004 002 001)
+  set(_finest_cell 0.01)
+endif()
+set(_snap output.snapshot_times=[0,${_column_end}] output.snapshot_csv=true time.end=${_column_end})
+set(_run_sizes WCBSMPM_COLUMN_END_S=${_column_end} WCBSMPM_SETTLING_END_S=${_settling_end}
+               WCBSMPM_FINEST_CELL_M=${_finest_cell})
 # The q = 3 fix (verification/README.md): Gauss–Legendre placement, 3 particles per cell per axis.
 set(_q3_fix "block[0].placement=\"gauss\"" block[0].ppc=3)
-set(_cells 004 002 001)
 set(_cell_004 0.04)
 set(_cell_002 0.02)
 set(_cell_001 0.01)
@@ -41,7 +59,7 @@ foreach(q 1 2 3)
   endif()
   wcbsmpm_case_run(settling_q${q}_d004 hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_settling
     SET basis.order=${q} domain.cell=0.04 "block[0].density=\"uniform\"" ${_placement}
-        time.end=2.0 output.dt=0.001)
+        time.end=${_settling_end} output.dt=0.001)
 endforeach()
 
 # Reading a run's outputs and the reference profiles, shared by the checks below.
@@ -51,14 +69,17 @@ target_link_libraries(wcbsmpm_hydrostatic_support PUBLIC wcbsmpm_verification_su
 # Each group of checks waits only for the runs it reads.
 wcbsmpm_gtest(hydrostatic_column_test hydrostatic hydrostatic_column_test.cpp)
 target_link_libraries(hydrostatic_column_test PRIVATE wcbsmpm_hydrostatic_support)
+target_compile_definitions(hydrostatic_column_test PRIVATE ${_run_sizes})
 gtest_discover_tests(hydrostatic_column_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_at_rest)
 
 wcbsmpm_gtest(paper_cubic_configuration_test hydrostatic paper_cubic_configuration_test.cpp)
 target_link_libraries(paper_cubic_configuration_test PRIVATE wcbsmpm_hydrostatic_support)
+target_compile_definitions(paper_cubic_configuration_test PRIVATE ${_run_sizes})
 gtest_discover_tests(paper_cubic_configuration_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_q3_paper)
 
 wcbsmpm_gtest(settling_column_test hydrostatic settling_column_test.cpp)
 target_link_libraries(settling_column_test PRIVATE wcbsmpm_hydrostatic_support)
+target_compile_definitions(settling_column_test PRIVATE ${_run_sizes})
 gtest_discover_tests(settling_column_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED hydrostatic_settling)
 
 # The mechanism of the q = 3 defect and the placement option that fixes it, in process (no run needed).

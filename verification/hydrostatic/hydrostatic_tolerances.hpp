@@ -3,14 +3,14 @@
 
 namespace wcbsmpm::verification::hydrostatic::tolerance {
 
-/// Relative L2 error of the particle pressures at t = 0.5 s against the
+/// Relative L2 error of the particle pressures at the end (t = 0.5 s) against the
 /// hydrostatic profile, at Δ ≤ 0.02 m: the acceptance bound of issue 3. The
 /// discretisation error it has to cover is the particle quadrature of the
 /// pressure gradient near the walls, measured 2e-4 (q = 1) to 4e-3 (q = 2,
 /// Δ = 0.02 m); a wall-driven circulation such as the q = 3 defect gives 0.2–2.
 inline constexpr double pressure_l2 = 1.0e-2;
 
-/// Largest particle speed (m/s) at any probe sample in [0, 0.5] s: the bound of
+/// Largest particle speed (m/s) at any probe sample of the run: the bound of
 /// issue 3, 1/2000 of the column's gravity-wave speed √(g h) = 1.7 m/s. The
 /// at-rest start is the exact Tait column, out of discrete equilibrium only by
 /// the particle quadrature near the walls, which drives acoustic motions of a
@@ -36,7 +36,7 @@ inline constexpr double initial_mass_rel = 1.0e-9;
 /// 3 % bounds both. A scheme that generated energy would exceed it.
 inline constexpr double settling_energy_excess = 3.0e-2;
 
-/// Settling start "does not settle": over the last 0.1 s of 2 s, the kinetic
+/// Settling start "does not settle": over the last 0.1 s of the run (2 s), the kinetic
 /// energy still reaches this fraction of E0. The physical viscous decay time
 /// of the fundamental acoustic mode, 3/(2 ν k²) with k = π/(2h), is ~5e4 s,
 /// so an undamped scheme keeps ~E0; a scheme that settled the column would

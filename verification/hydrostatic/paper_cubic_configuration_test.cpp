@@ -12,7 +12,6 @@ namespace wcbsmpm::verification::hydrostatic {
 namespace {
 
 constexpr double box_width_m = 0.4;
-constexpr long long final_step = 50000;  // t = 0.5 s
 
 struct PaperRun {
   double cell_m;
@@ -22,7 +21,7 @@ struct PaperRun {
 const std::vector<PaperRun> paper_runs = {{0.04, "hydrostatic_q3_paper_d004"}, {0.02, "hydrostatic_q3_paper_d002"}};
 
 double pressure_error(const RunOutputs& run) {
-  const Snapshot s = run.snapshot(final_step);
+  const Snapshot s = run.snapshot(run.n_steps());
   const double mass_per_width = run.probe("mass").front() / box_width_m;
   std::vector<double> tait(s.size());
   for (std::size_t p = 0; p < s.size(); ++p) tait[p] = tait_hydrostatic_pressure(ColumnPhysics{}, mass_per_width, s.y[p]);
@@ -30,7 +29,7 @@ double pressure_error(const RunOutputs& run) {
 }
 
 double final_max_speed(const RunOutputs& run) {
-  const auto speed = run.snapshot(final_step).speed;
+  const auto speed = run.snapshot(run.n_steps()).speed;
   return *std::max_element(speed.begin(), speed.end());
 }
 
@@ -42,6 +41,7 @@ TEST(PaperCubicConfiguration, FailsThePressureAndSpeedBounds) {
     SCOPED_TRACE(r.name);
     const RunOutputs run = RunOutputs::named(WCBSMPM_RUNS_DIR, r.name);
     ASSERT_EQ(run.status(), "completed");
+    ASSERT_GE(run.probe("t").back(), WCBSMPM_COLUMN_END_S - 1e-9);
     EXPECT_GT(pressure_error(run), tolerance::pressure_l2);
     EXPECT_GT(final_max_speed(run), tolerance::max_speed_m_per_s);
   }

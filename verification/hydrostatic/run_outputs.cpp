@@ -2,6 +2,7 @@
 #include "run_outputs.hpp"
 
 #include "reference_table.hpp"
+#include "tait_hydrostatics.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,8 @@ std::string RunOutputs::status() const { return read_manifest(directory_)["statu
 
 std::size_t RunOutputs::n_particles() const { return read_manifest(directory_)["n_particles"].get<std::size_t>(); }
 
+long long RunOutputs::n_steps() const { return read_manifest(directory_)["n_steps"].get<long long>(); }
+
 Snapshot RunOutputs::snapshot(long long step) const {
   const std::string path = directory_ + fmt::format("/snapshots/particles_{:09d}.csv", step);
   Snapshot s;
@@ -42,11 +45,7 @@ double linear_hydrostatic_pressure(const ColumnPhysics& fluid, double surface_m,
 }
 
 double tait_hydrostatic_pressure(const ColumnPhysics& fluid, double mass_per_width_kg_per_m, double y_m) {
-  const double B = fluid.rho0 * fluid.c * fluid.c / fluid.gamma;
-  const double e = (fluid.gamma - 1.0) / fluid.gamma;
-  const double u0 = 1.0 + fluid.g * mass_per_width_kg_per_m / B;
-  const double ue = std::pow(u0, e) - e * fluid.rho0 * fluid.g * y_m / B;
-  return B * (std::pow(ue, 1.0 / e) - 1.0);
+  return TaitHydrostatics{fluid.rho0, fluid.c, fluid.gamma, fluid.g, mass_per_width_kg_per_m}.pressure(y_m);
 }
 
 double relative_l2(const std::vector<double>& actual, const std::vector<double>& expected) {

@@ -28,6 +28,8 @@ class RunOutputs {
   std::string status() const;
   /// manifest.json's particle count.
   std::size_t n_particles() const;
+  /// manifest.json's step count (the step of the snapshot at the end time).
+  long long n_steps() const;
   /// The snapshot written at step `step` (snapshots/particles_<step>.csv).
   Snapshot snapshot(long long step) const;
 
@@ -46,11 +48,8 @@ struct ColumnPhysics {
 /// ρ0 g (h − y): the incompressible hydrostatic pressure (Pa) under a surface at h.
 double linear_hydrostatic_pressure(const ColumnPhysics& fluid, double surface_m, double y_m);
 
-/// The exact hydrostatic pressure (Pa) of the Tait fluid, the solution of
-/// dP/dy = −ρ(P) g with P(0) = g·(mass per unit width) — the weak-
-/// compressibility correction of ρ0 g (h − y), which it exceeds by O(P/(ρ0 c²)):
-///   P(y) = B·(u(y) − 1), u(y)^{(γ−1)/γ} = u(0)^{(γ−1)/γ} − (γ−1)/γ·ρ0 g y / B,
-/// with B = ρ0 c²/γ and u(0) = 1 + P(0)/B.
+/// The exact Tait pressure (Pa) at height y of the column of this fluid with the given mass per unit width
+/// (the suite's one oracle, TaitHydrostatics).
 double tait_hydrostatic_pressure(const ColumnPhysics& fluid, double mass_per_width_kg_per_m, double y_m);
 
 /// Relative discrete L2 error over the particles, √(Σ (p − e)² / Σ e²).

@@ -7,7 +7,7 @@
 // (no spurious generation) and retained after 2 s (no settling), so the
 // pressure bound of the at-rest start does not apply (verification/README.md
 // gives the numbers). Runs: Δ = 0.04 m, q = 1, 2 (paper's placement) and q = 3
-// (the fixed configuration), to 2 s.
+// (the fixed configuration), to 2 s (0.5 s in the sanitizer build; CMakeLists.txt).
 #include "hydrostatic_tolerances.hpp"
 #include "run_outputs.hpp"
 
@@ -35,7 +35,7 @@ class SettlingColumn : public testing::TestWithParam<int> {
 };
 
 TEST_P(SettlingColumn, KineticEnergyNeverExceedsInitialCompressionEnergy) {
-  const auto energy = run().probe("kinetic_energy");  // every 1 ms over [0, 2] s
+  const auto energy = run().probe("kinetic_energy");  // every 1 ms over the run
   EXPECT_LE(*std::max_element(energy.begin(), energy.end()), (1.0 + tolerance::settling_energy_excess) * compression_energy());
 }
 
@@ -43,7 +43,7 @@ TEST_P(SettlingColumn, DoesNotSettleWithoutDampingWithinTwoSeconds) {
   const RunOutputs r = run();
   ASSERT_EQ(r.status(), "completed");
   const auto t = r.probe("t"), energy = r.probe("kinetic_energy");
-  ASSERT_GE(t.back(), 2.0 - 1e-9);
+  ASSERT_GE(t.back(), WCBSMPM_SETTLING_END_S - 1e-9);
   double last_window = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= t.back() - 0.1) last_window = std::max(last_window, energy[i]);

@@ -1,4 +1,5 @@
-# label reliability: bad input never crashes, the key reference is current, the step loop does not allocate.
+# label reliability: bad input never crashes, the key reference is current, the step loop does not allocate,
+# interrupts and blow-ups lose nothing, a rerun into an old folder leaves nothing of the old run.
 wcbsmpm_gtest(bad_input_test reliability bad_input_test.cpp)
 target_compile_definitions(bad_input_test PRIVATE
   WCBSMPM_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../bad_inputs"
@@ -10,3 +11,6 @@ gtest_discover_tests(step_allocation_test PROPERTIES LABELS reliability)
 
 wcbsmpm_gtest(interrupt_restart_test reliability interrupt_restart_test.cpp)
 gtest_discover_tests(interrupt_restart_test PROPERTIES LABELS reliability)
+
+wcbsmpm_gtest(output_folder_test reliability output_folder_test.cpp)
+gtest_discover_tests(output_folder_test PROPERTIES LABELS reliability)

@@ -5,3 +5,7 @@ wcbsmpm_gtest(single_particle_transfer_test transfer
 gtest_discover_tests(single_particle_transfer_test PROPERTIES LABELS transfer
   # One particle, ~1000 DOFs: OpenMP start-up would dominate, and the machine is shared.
   ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The stepper's fused passes and parallel region against the separate kernels (sets its own thread counts).
+wcbsmpm_gtest(fused_passes_test transfer fused_passes_test.cpp)
+gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)

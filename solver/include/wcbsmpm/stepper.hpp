@@ -9,11 +9,16 @@
 #include "wcbsmpm/transfer.hpp"
 #include "wcbsmpm/weights.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace wcbsmpm {
 
@@ -54,17 +59,26 @@ class Stepper {
   }
 
   /// Advance by dt (s): steps 1–9 with the weights of x_p^k.
+  ///
+  /// On several threads, one parallel region per step: the kernels share its
+  /// threads through orphaned worksharing loops. On one thread, no region at
+  /// all: libgomp ends every region and every barrier with a futex wake-up
+  /// even in a team of one, and a region per kernel cost 12 system calls per
+  /// step, 18 % of a q = 1, Δ = 0.04 m step on this machine.
   void step(double dt) {
-    compute_weights(basis_, particles_, weights_);
-    schedule_.build(weights_);
-    particles_to_grid(particles_, weights_, schedule_, grid_);            // steps 1–2
-    update_grid(dt, mass_threshold_, gravity_, walls_, grid_);            // steps 3–4
-    advance_clock(dt);
-    grid_to_particles(grid_, weights_, dt, gate_, time_, particles_);     // step 5
-    remap_velocity(particles_, weights_, schedule_, mass_threshold_, walls_, grid_);  // step 6
-    update_stress(grid_, weights_, dt, fluid_, particles_);               // steps 7–9
+    advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
+    const double t_new = time_;
+#ifdef _OPENMP
+    if (omp_get_max_threads() > 1) {
+#pragma omp parallel
+      run_kernels(dt, t_new);
+    } else {
+      run_kernels(dt, t_new);
+    }
+#else
+    run_kernels(dt, t_new);
+#endif
     ++n_steps_;
-    check();
   }
 
   double time() const { return time_; }
@@ -96,15 +110,32 @@ class Stepper {
     time_ = t;
   }
 
-  // After-step sanity: finite state, particles inside the box, density in
-  // range. The first offending particle (lowest index) is reported.
-  void check() {
+  // Steps 1–9 and the check, by every thread of the calling region (or by the
+  // calling thread outside one). Steps 5–6 and 7–9 + check are each one pass
+  // over the particles (the same results as the separate kernels, bit for bit).
+  void run_kernels(double dt, double t_new) {
+    compute_weights(basis_, particles_, weights_);
+    schedule_.build(weights_);
+    particles_to_grid(particles_, weights_, schedule_, grid_);                    // steps 1–2
+    update_grid(dt, mass_threshold_, gravity_, walls_, grid_);                    // steps 3–4
+    grid_to_particles_and_remap(weights_, schedule_, dt, gate_, t_new, mass_threshold_, walls_, particles_,
+                                grid_);                                            // steps 5–6
+    update_stress_and_check(dt);                                                   // steps 7–9
+  }
+
+  // Steps 7–9 and the after-step sanity check of each particle: finite state,
+  // inside the box, density in range. The first offending particle (lowest
+  // index) is reported: per-thread minima, then the smallest.
+  void update_stress_and_check(double dt) {
     const auto n = static_cast<std::ptrdiff_t>(particles_.n_particles());
     const Vec<Dim> size = grid_.size();
+#pragma omp single
+    first_bad_ = {n, n, n};
     std::ptrdiff_t bad_finite = n, bad_box = n, bad_density = n;
-#pragma omp parallel for schedule(static) reduction(min : bad_finite, bad_box, bad_density)
+#pragma omp for schedule(static) nowait
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const auto p = static_cast<std::size_t>(i);
+      update_particle_stress(grid_, weights_[p], dt, fluid_, particles_, p);
       const Vec<Dim>& x = particles_.x_p[p];
       const double rho = particles_.rho_p[p];
       if (!x.allFinite() || !particles_.v_p[p].allFinite() || !std::isfinite(rho) || !particles_.sigma_p[p].allFinite())
@@ -114,9 +145,19 @@ class Stepper {
       else if (rho < checks_.min_density || rho > checks_.max_density)
         bad_density = std::min(bad_density, i);
     }
-    if (bad_finite < n) failure_ = {true, "non-finite state", static_cast<std::size_t>(bad_finite)};
-    else if (bad_box < n) failure_ = {true, "particle left the box", static_cast<std::size_t>(bad_box)};
-    else if (bad_density < n) failure_ = {true, "density out of range", static_cast<std::size_t>(bad_density)};
+#pragma omp critical(wcbsmpm_step_check)
+    {
+      first_bad_[0] = std::min(first_bad_[0], bad_finite);
+      first_bad_[1] = std::min(first_bad_[1], bad_box);
+      first_bad_[2] = std::min(first_bad_[2], bad_density);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      if (first_bad_[0] < n) failure_ = {true, "non-finite state", static_cast<std::size_t>(first_bad_[0])};
+      else if (first_bad_[1] < n) failure_ = {true, "particle left the box", static_cast<std::size_t>(first_bad_[1])};
+      else if (first_bad_[2] < n) failure_ = {true, "density out of range", static_cast<std::size_t>(first_bad_[2])};
+    }
   }
 
   Grid<Dim> grid_;
@@ -134,6 +175,7 @@ class Stepper {
   double clock_error_ = 0.0;
   std::int64_t n_steps_ = 0;
   StepFailure failure_;
+  std::array<std::ptrdiff_t, 3> first_bad_{};  // non-finite, outside the box, density out of range
 };
 
 }  // namespace wcbsmpm

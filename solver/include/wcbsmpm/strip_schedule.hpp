@@ -30,29 +30,36 @@ class StripSchedule {
   /// sort, O(n), no allocation after the first call).
   template <int Dim, int Order>
   void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
-    std::fill(offsets_.begin(), offsets_.end(), 0);
+    // Called by every thread of a region (or outside one): the strips in
+    // parallel, the counting sort on one thread.
+#pragma omp single
     strip_of_.resize(weights.size());
     const auto n = static_cast<std::ptrdiff_t>(weights.size());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       const auto p = static_cast<std::size_t>(i);
       strip_of_[p] = std::min(weights[p].first[axis] / width_, n_strips_ - 1);
     }
-    for (const int s : strip_of_) ++offsets_[static_cast<std::size_t>(s) + 1];
-    for (int s = 0; s < n_strips_; ++s) offsets_[static_cast<std::size_t>(s) + 1] += offsets_[static_cast<std::size_t>(s)];
-    order_.resize(weights.size());
-    cursor_.assign(offsets_.begin(), offsets_.end() - 1);
-    for (std::size_t p = 0; p < weights.size(); ++p) order_[cursor_[static_cast<std::size_t>(strip_of_[p])]++] = p;
+#pragma omp single
+    {
+      std::fill(offsets_.begin(), offsets_.end(), 0);
+      for (const int s : strip_of_) ++offsets_[static_cast<std::size_t>(s) + 1];
+      for (int s = 0; s < n_strips_; ++s) offsets_[static_cast<std::size_t>(s) + 1] += offsets_[static_cast<std::size_t>(s)];
+      order_.resize(weights.size());
+      cursor_.assign(offsets_.begin(), offsets_.end() - 1);
+      for (std::size_t p = 0; p < weights.size(); ++p) order_[cursor_[static_cast<std::size_t>(strip_of_[p])]++] = p;
+    }
   }
 
-  /// f(p) for every particle: even strips in parallel, then odd strips.
+  /// f(p) for every particle: even strips in parallel, then odd strips (by
+  /// the threads of the calling region, or on the calling thread outside one).
   template <class F>
   void for_each_particle(F&& f) const {
     // Dynamic: the water fills only some strips (at the start, those of the
     // column), so equal blocks of strips would leave a thread idle. The order
     // within a DOF is fixed by the colours, not by which thread runs a strip.
     for (int colour = 0; colour < 2; ++colour) {
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, 1)
       for (int s = colour; s < n_strips_; s += 2)
         for (std::size_t k = offsets_[static_cast<std::size_t>(s)]; k < offsets_[static_cast<std::size_t>(s) + 1]; ++k)
           f(order_[k]);

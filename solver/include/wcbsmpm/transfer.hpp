@@ -1,4 +1,8 @@
 // Particle–grid transfers of one WC-BSMPM step, one kernel each (paper eqs. 5–14).
+//
+// The kernels share out their loops with orphaned OpenMP worksharing: called
+// by every thread of a parallel region (Stepper::step), they split the work
+// and end in a barrier; called outside one, they run on the calling thread.
 #pragma once
 
 #include "wcbsmpm/boundary.hpp"
@@ -16,7 +20,7 @@ template <int Dim, int Order>
 void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>& particles,
                      std::vector<ParticleWeights<Dim, Order>>& weights) {
   const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t p = 0; p < n; ++p) basis.compute(particles.x_p[static_cast<std::size_t>(p)], weights[static_cast<std::size_t>(p)]);
 }
 
@@ -69,7 +73,7 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
 template <int Dim>
 void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
   const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     const double m_I = grid.m_I[I];
@@ -81,8 +85,11 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
       grid.v_I[I].setZero();
     }
   }
-  walls.apply(grid.a_I);
-  walls.apply(grid.v_I);
+#pragma omp single
+  {
+    walls.apply(grid.a_I);
+    walls.apply(grid.v_I);
+  }
 }
 
 /// Steps 3–4 when f_I already holds the body force (eq. 8 summed over particles).
@@ -91,49 +98,55 @@ void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, 
   update_grid(dt, mass_threshold, Vec<Dim>::Zero().eval(), walls, grid);
 }
 
-/// Step 5 (eqs. 11–12, FLIP): v_p += Δt Σ S_Ip a_I, x_p += Δt Σ S_Ip v_I^{k+1},
-/// then the gate contact at the new time t_new.
+/// Step 5 for particle p (eqs. 11–12, FLIP): v_p += Δt Σ S_Ip a_I,
+/// x_p += Δt Σ S_Ip v_I^{k+1}, then the gate contact at the new time t_new.
+template <int Dim, int Order>
+inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt, const Gate& gate,
+                             double t_new, Particles<Dim>& particles, std::size_t p) {
+  Vec<Dim> a_p = Vec<Dim>::Zero(), v_p = Vec<Dim>::Zero();
+  for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+    Vec<Dim> a_row = Vec<Dim>::Zero(), v_row = Vec<Dim>::Zero();
+    for (int a = 0; a <= Order; ++a) {
+      a_row += w.S[0][a] * grid.a_I[I_row + static_cast<std::size_t>(a)];
+      v_row += w.S[0][a] * grid.v_I[I_row + static_cast<std::size_t>(a)];
+    }
+    a_p += S_t * a_row;
+    v_p += S_t * v_row;
+  });
+  const double x_old = particles.x_p[p][0];
+  particles.v_p[p] += dt * a_p;
+  particles.x_p[p] += dt * v_p;
+  gate.enforce(x_old, particles.x_p[p], particles.v_p[p], t_new);
+}
+
+/// Step 5 for every particle.
 template <int Dim, int Order>
 void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
                        const Gate& gate, double t_new, Particles<Dim>& particles) {
   const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(i);
-    const auto& w = weights[p];
-    Vec<Dim> a_p = Vec<Dim>::Zero(), v_p = Vec<Dim>::Zero();
-    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
-      Vec<Dim> a_row = Vec<Dim>::Zero(), v_row = Vec<Dim>::Zero();
-      for (int a = 0; a <= Order; ++a) {
-        a_row += w.S[0][a] * grid.a_I[I_row + static_cast<std::size_t>(a)];
-        v_row += w.S[0][a] * grid.v_I[I_row + static_cast<std::size_t>(a)];
-      }
-      a_p += S_t * a_row;
-      v_p += S_t * v_row;
-    });
-    const double x_old = particles.x_p[p][0];
-    particles.v_p[p] += dt * a_p;
-    particles.x_p[p] += dt * v_p;
-    gate.enforce(x_old, particles.x_p[p], particles.v_p[p], t_new);
+    grid_to_particle(grid, weights[p], dt, gate, t_new, particles, p);
   }
 }
 
-/// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
-/// weights of x_p^k, then the slip walls on v̄_I.
+/// Step 6, the scatter of particle p (numerator of eq. 13): mv̄_I += S_Ip m_p v_p^{k+1}, with the weights of x_p^k.
 template <int Dim, int Order>
-void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
-                    const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
-                    Grid<Dim>& grid) {
-  schedule.for_each_particle([&](std::size_t p) {
-    const auto& w = weights[p];
-    const Vec<Dim> mv_p = particles.m_p[p] * particles.v_p[p];
-    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
-      const Vec<Dim> mv_row = S_t * mv_p;
-      for (int a = 0; a <= Order; ++a) grid.mv_bar_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
-    });
+inline void scatter_remapped_momentum(const Particles<Dim>& particles, const ParticleWeights<Dim, Order>& w,
+                                      std::size_t p, Grid<Dim>& grid) {
+  const Vec<Dim> mv_p = particles.m_p[p] * particles.v_p[p];
+  for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+    const Vec<Dim> mv_row = S_t * mv_p;
+    for (int a = 0; a <= Order; ++a) grid.mv_bar_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
   });
+}
+
+/// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on v̄_I.
+template <int Dim>
+void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
   const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     const double m_I = grid.m_I[I];
@@ -142,7 +155,35 @@ void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleW
     else
       grid.v_bar_I[I].setZero();
   }
+#pragma omp single
   walls.apply(grid.v_bar_I);
+}
+
+/// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
+/// weights of x_p^k, then the slip walls on v̄_I.
+template <int Dim, int Order>
+void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                    const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
+                    Grid<Dim>& grid) {
+  schedule.for_each_particle([&](std::size_t p) { scatter_remapped_momentum(particles, weights[p], p, grid); });
+  remapped_velocity_on_grid(mass_threshold, walls, grid);
+}
+
+/// Steps 5 and 6 in one pass over the particles: each particle's update
+/// (step 5) is followed at once by its remap scatter, which needs only its own
+/// v_p^{k+1}. Step 5 reads a_I and v_I, step 6 writes mv̄_I, and every DOF
+/// gets its contributions in the schedule's order: the same doubles, bit for
+/// bit, as grid_to_particles() then remap_velocity(), with one pass less over
+/// the particles and their weights.
+template <int Dim, int Order>
+void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>& weights, const StripSchedule& schedule,
+                                 double dt, const Gate& gate, double t_new, double mass_threshold,
+                                 const SlipWalls<Dim>& walls, Particles<Dim>& particles, Grid<Dim>& grid) {
+  schedule.for_each_particle([&](std::size_t p) {
+    grid_to_particle(grid, weights[p], dt, gate, t_new, particles, p);
+    scatter_remapped_momentum(particles, weights[p], p, grid);
+  });
+  remapped_velocity_on_grid(mass_threshold, walls, grid);
 }
 
 /// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).
@@ -163,24 +204,31 @@ Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Ord
   return L;
 }
 
-/// Steps 7–9: Δε_p = Δt/2 (L + Lᵀ) (eq. 14), ρ_p ← ρ_p/(1 + tr Δε_p),
-/// V_p = m_p/ρ_p, and the stress of the fluid model (eqs. 15–16) with
-/// ε̇ = Δε/Δt.
+/// Steps 7–9 for particle p: Δε_p = Δt/2 (L + Lᵀ) (eq. 14),
+/// ρ_p ← ρ_p/(1 + tr Δε_p), V_p = m_p/ρ_p, and the stress of the fluid model
+/// (eqs. 15–16) with ε̇ = Δε/Δt.
+template <int Dim, int Order, class Fluid>
+inline void update_particle_stress(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt,
+                                   const Fluid& fluid, Particles<Dim>& particles, std::size_t p) {
+  const Mat<Dim> L = velocity_gradient(grid, w);
+  const Mat<Dim> strain_rate = 0.5 * (L + L.transpose());  // Δε_p / Δt
+  const double rho = particles.rho_p[p] / (1.0 + dt * strain_rate.trace());
+  particles.rho_p[p] = rho;
+  particles.V_p[p] = particles.m_p[p] / rho;
+  const double P = fluid.pressure(rho);
+  particles.pressure_p[p] = P;
+  particles.sigma_p[p] = fluid.template stress<Dim>(P, strain_rate);
+}
+
+/// Steps 7–9 for every particle.
 template <int Dim, int Order, class Fluid>
 void update_stress(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
                    const Fluid& fluid, Particles<Dim>& particles) {
   const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(i);
-    const Mat<Dim> L = velocity_gradient(grid, weights[p]);
-    const Mat<Dim> strain_rate = 0.5 * (L + L.transpose());  // Δε_p / Δt
-    const double rho = particles.rho_p[p] / (1.0 + dt * strain_rate.trace());
-    particles.rho_p[p] = rho;
-    particles.V_p[p] = particles.m_p[p] / rho;
-    const double P = fluid.pressure(rho);
-    particles.pressure_p[p] = P;
-    particles.sigma_p[p] = fluid.template stress<Dim>(P, strain_rate);
+    update_particle_stress(grid, weights[p], dt, fluid, particles, p);
   }
 }
 
