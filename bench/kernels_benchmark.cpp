@@ -2,6 +2,8 @@
 //
 // State: the Lobovský dam break at Δ = 0.02 m after 2000 steps (t = 0.02 s),
 // so that particles have left the lattice and weights are not all alike.
+// Each kernel runs as in the stepper: in one parallel region on several
+// threads (OMP_NUM_THREADS), on the calling thread alone on one.
 #include "wcbsmpm/case_config.hpp"
 #include "wcbsmpm/setup.hpp"
 #include "wcbsmpm/stepper.hpp"
@@ -68,7 +70,7 @@ template <int Dim, int Order>
 void BM_Weights(benchmark::State& b) {
   auto& s = state<Dim, Order>();
   for (auto _ : b) {
-    compute_weights(*s.basis, *s.particles, s.weights);
+    in_parallel_region([&] { compute_weights(*s.basis, *s.particles, s.weights); });
     benchmark::ClobberMemory();
   }
   per_particle<Dim, Order>(b);
@@ -78,7 +80,7 @@ template <int Dim, int Order>
 void BM_ParticlesToGrid(benchmark::State& b) {
   auto& s = state<Dim, Order>();
   for (auto _ : b) {
-    particles_to_grid(*s.particles, s.weights, *s.schedule, *s.grid);
+    in_parallel_region([&] { particles_to_grid(*s.particles, s.weights, *s.schedule, *s.grid); });
     benchmark::ClobberMemory();
   }
   per_particle<Dim, Order>(b);
@@ -89,7 +91,7 @@ void BM_GridUpdate(benchmark::State& b) {
   auto& s = state<Dim, Order>();
   particles_to_grid(*s.particles, s.weights, *s.schedule, *s.grid);
   for (auto _ : b) {
-    update_grid(s.dt, s.threshold, s.gravity, *s.walls, *s.grid);
+    in_parallel_region([&] { update_grid(s.dt, s.threshold, s.gravity, *s.walls, *s.grid); });
     benchmark::ClobberMemory();
   }
   b.SetItemsProcessed(static_cast<std::int64_t>(b.iterations()) * static_cast<std::int64_t>(s.grid->n_dofs()));
@@ -104,9 +106,10 @@ void BM_GridToParticlesAndRemap(benchmark::State& b) {
   Particles<Dim> work = *s.particles;
   const Gate no_gate;
   for (auto _ : b) {
-    grid_to_particles(*s.grid, s.weights, s.dt, no_gate, 0.0, work);
     std::fill(s.grid->mv_bar_I.begin(), s.grid->mv_bar_I.end(), Vec<Dim>::Zero());
-    remap_velocity(work, s.weights, *s.schedule, s.threshold, *s.walls, *s.grid);
+    in_parallel_region([&] {
+      grid_to_particles_and_remap(s.weights, *s.schedule, s.dt, no_gate, 0.0, s.threshold, *s.walls, work, *s.grid);
+    });
     benchmark::ClobberMemory();
   }
   per_particle<Dim, Order>(b);
@@ -117,7 +120,7 @@ void BM_StressUpdate(benchmark::State& b) {
   auto& s = state<Dim, Order>();
   Particles<Dim> work = *s.particles;
   for (auto _ : b) {
-    update_stress(*s.grid, s.weights, s.dt, s.fluid, work);
+    in_parallel_region([&] { update_stress(*s.grid, s.weights, s.dt, s.fluid, work); });
     benchmark::ClobberMemory();
   }
   per_particle<Dim, Order>(b);

@@ -4,6 +4,7 @@
 #include "wcbsmpm/boundary.hpp"
 #include "wcbsmpm/fluid.hpp"
 #include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/particles.hpp"
 #include "wcbsmpm/strip_schedule.hpp"
 #include "wcbsmpm/transfer.hpp"
@@ -15,10 +16,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace wcbsmpm {
 
@@ -58,26 +55,12 @@ class Stepper {
     mass_threshold_ = relative_mass_threshold * (particles_.n_particles() ? m_min : 1.0);
   }
 
-  /// Advance by dt (s): steps 1–9 with the weights of x_p^k.
-  ///
-  /// On several threads, one parallel region per step: the kernels share its
-  /// threads through orphaned worksharing loops. On one thread, no region at
-  /// all: libgomp ends every region and every barrier with a futex wake-up
-  /// even in a team of one, and a region per kernel cost 12 system calls per
-  /// step, 18 % of a q = 1, Δ = 0.04 m step on this machine.
+  /// Advance by dt (s): steps 1–9 with the weights of x_p^k, in one
+  /// parallel region (in_parallel_region).
   void step(double dt) {
     advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
     const double t_new = time_;
-#ifdef _OPENMP
-    if (omp_get_max_threads() > 1) {
-#pragma omp parallel
-      run_kernels(dt, t_new);
-    } else {
-      run_kernels(dt, t_new);
-    }
-#else
-    run_kernels(dt, t_new);
-#endif
+    in_parallel_region([&] { run_kernels(dt, t_new); });
     ++n_steps_;
   }
 
@@ -114,7 +97,7 @@ class Stepper {
   // calling thread outside one). Steps 5–6 and 7–9 + check are each one pass
   // over the particles (the same results as the separate kernels, bit for bit).
   void run_kernels(double dt, double t_new) {
-    compute_weights(basis_, particles_, weights_);
+    compute_weights(basis_, particles_, schedule_, weights_);
     schedule_.build(weights_);
     particles_to_grid(particles_, weights_, schedule_, grid_);                    // steps 1–2
     update_grid(dt, mass_threshold_, gravity_, walls_, grid_);                    // steps 3–4
@@ -132,9 +115,11 @@ class Stepper {
 #pragma omp single
     first_bad_ = {n, n, n};
     std::ptrdiff_t bad_finite = n, bad_box = n, bad_density = n;
+    // Each thread its own particles (StripSchedule::for_each_owned_particle, without the barrier).
 #pragma omp for schedule(static) nowait
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const auto p = static_cast<std::size_t>(i);
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const std::size_t p = schedule_.particle(static_cast<std::size_t>(k), particles_.n_particles());
+      const auto i = static_cast<std::ptrdiff_t>(p);
       update_particle_stress(grid_, weights_[p], dt, fluid_, particles_, p);
       const Vec<Dim>& x = particles_.x_p[p];
       const double rho = particles_.rho_p[p];

@@ -24,6 +24,14 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
   for (std::ptrdiff_t p = 0; p < n; ++p) basis.compute(particles.x_p[static_cast<std::size_t>(p)], weights[static_cast<std::size_t>(p)]);
 }
 
+/// The same, each thread for the particles it owns in the schedule (those it
+/// handled in the last step: their data stays in its cache).
+template <int Dim, int Order>
+void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>& particles, const StripSchedule& schedule,
+                     std::vector<ParticleWeights<Dim, Order>>& weights) {
+  schedule.for_each_owned_particle(particles.n_particles(), [&](std::size_t p) { basis.compute(particles.x_p[p], weights[p]); });
+}
+
 /// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6) and internal force
 /// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs. The body force of eq. 8,
 /// Σ S_Ip m_p b, is m_I b for a uniform b and is added by update_grid().
