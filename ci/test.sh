@@ -2,8 +2,8 @@
 # The README's test command: install dependencies, build (Release), run the whole ctest suite, then
 # ci/sanitize.sh (ASan + UBSan) and the case-loader fuzzer for 60 s (ci/fuzz.sh).
 # Usage: ci/test.sh [--fast] [CTEST ARGS...]   (--fast: the Release ctest only; arguments go to that ctest)
-# About 27 minutes on a fresh 2-core machine (installs ≈ 2, Release build ≈ 5, ctest ≈ 3.5, sanitizer build and
-# tests ≈ 14, fuzzer ≈ 3; measured 2026-12-16).
+# About 27 minutes on a fresh 2-core machine (installs ≈ 2, Release build ≈ 4.7, ctest ≈ 3.2, sanitizer build and
+# tests ≈ 15, fuzzer ≈ 3; measured from a fresh clone 2026-12-16).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0

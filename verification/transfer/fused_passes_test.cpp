@@ -68,9 +68,10 @@ long differing_fields(int threads, int n_steps) {
   return differing;
 }
 
-// 2000 steps of the case's 1e-5 s in 2D (500 in 3D, four times the cost per step): the gate rising and the column
-// starting to move, so that every kernel, the gate contact and the walls have acted.
-constexpr int n_steps_2d = 2000, n_steps_3d = 500;
+// 500 steps of the case's 1e-5 s in 2D (150 in 3D, four times the cost per step): the gate rising (its contact
+// acting on the particles next to it) and the column starting to move. Short, because the test also runs under
+// ASan + UBSan (ci/sanitize.sh), where 2000 + 500 steps took 54 s.
+constexpr int n_steps_2d = 500, n_steps_3d = 150;
 
 TEST(FusedPasses, EqualTheSeparateKernelsBitForBitIn2D) {
   for (int threads : {1, 2}) {
