@@ -40,7 +40,8 @@ struct KernelState {
     schedule = std::make_unique<StripSchedule>(*grid, Order);
     weights.resize(particles->n_particles());
     compute_weights(*basis, *particles, weights);
-    schedule->build(weights);
+    // Built by the team that runs the kernels, so that they use its thread slabs (not the round-robin fallback).
+    in_parallel_region([&] { schedule->build(weights); });
     threshold = stepper.mass_threshold();
   }
   static constexpr double dt = 1e-5;

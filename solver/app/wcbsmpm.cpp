@@ -175,24 +175,20 @@ int main(int argc, char** argv) {
         bench_options.case_3d = "verification/cases/dambreak_lobovsky_h300_3d.toml";
       const auto log_info = [](const std::string& m) { wcbsmpm::log::info(m); };
       const std::filesystem::path out(bench_out);
-      if (!bench_scaling || bench_table1) {
+      // One study: its rows, timed between two load readings, written to DIR/csv_name and printed.
+      const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text) {
         wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
                                             wcbsmpm::load_average(), ""};
-        const auto rows = wcbsmpm::run_cost_benchmark(bench_options, log_info);
+        const auto rows = study(bench_options, log_info);
         conditions.load_after = wcbsmpm::load_average();
         std::filesystem::create_directories(out);
-        wcbsmpm::write_file_atomically(out / "bench.csv", wcbsmpm::cost_table_csv(rows, conditions));
-        std::fputs(wcbsmpm::cost_table_text(rows).c_str(), stdout);
-      }
-      if (bench_scaling) {
-        wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
-                                            wcbsmpm::load_average(), ""};
-        const auto rows = wcbsmpm::run_scaling_benchmark(bench_options, log_info);
-        conditions.load_after = wcbsmpm::load_average();
-        std::filesystem::create_directories(out);
-        wcbsmpm::write_file_atomically(out / "scaling.csv", wcbsmpm::scaling_table_csv(rows, conditions));
-        std::fputs(wcbsmpm::scaling_table_text(rows).c_str(), stdout);
-      }
+        wcbsmpm::write_file_atomically(out / csv_name, csv(rows, conditions));
+        std::fputs(text(rows).c_str(), stdout);
+      };
+      if (!bench_scaling || bench_table1)
+        run_study("bench.csv", wcbsmpm::run_cost_benchmark, wcbsmpm::cost_table_csv, wcbsmpm::cost_table_text);
+      if (bench_scaling)
+        run_study("scaling.csv", wcbsmpm::run_scaling_benchmark, wcbsmpm::scaling_table_csv, wcbsmpm::scaling_table_text);
       return 0;
     } catch (const wcbsmpm::CaseError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());

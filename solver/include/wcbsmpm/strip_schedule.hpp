@@ -112,7 +112,7 @@ class StripSchedule {
       const std::size_t target = std::min(n, chunk * static_cast<std::size_t>(t));
       const auto it = std::lower_bound(offsets_.begin(), offsets_.end(), target);
       auto s = static_cast<int>(it - offsets_.begin());
-      if (s > 0 && target - offsets_[static_cast<std::size_t>(s) - 1] < offsets_[static_cast<std::size_t>(std::min(s, n_strips_))] - target) --s;
+      if (s > 0 && target - offsets_[static_cast<std::size_t>(s) - 1] < offsets_[static_cast<std::size_t>(s)] - target) --s;
       slab_begin_[static_cast<std::size_t>(t)] = std::clamp(s, slab_begin_[static_cast<std::size_t>(t) - 1], n_strips_);
     }
   }
