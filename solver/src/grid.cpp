@@ -29,9 +29,7 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
     stride_[i] = n;
     n *= static_cast<std::size_t>(n_dofs_[i]);
   }
-  m_I.assign(n, 0.0);
-  mv_I.assign(n, Vec<Dim>::Zero());
-  f_I.assign(n, Vec<Dim>::Zero());
+  sums_I.assign(n, Sums::Zero());
   v_I.assign(n, Vec<Dim>::Zero());
   a_I.assign(n, Vec<Dim>::Zero());
   mv_bar_I.assign(n, Vec<Dim>::Zero());
@@ -46,9 +44,7 @@ void Grid<Dim>::clear() {
 #pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
-    m_I[I] = 0.0;
-    mv_I[I].setZero();
-    f_I[I].setZero();
+    sums_I[I].setZero();
     mv_bar_I[I].setZero();
   }
 }

@@ -135,8 +135,8 @@ TYPED_TEST(WallQuadrature, HydrostaticStressPushesTheDofNextToTheWallOnlyForCubi
   schedule.build(layout.weights);
   const Vec<2> no_gravity = Vec<2>::Zero();
   particles_to_grid(layout.particles, layout.weights, schedule, no_gravity, layout.grid);
-  const double wall = layout.grid.f_I[layout.dof(0, interior_row)][0];
-  const double next = layout.grid.f_I[layout.dof(1, interior_row)][0];
+  const double wall = layout.grid.f_I(layout.dof(0, interior_row))[0];
+  const double next = layout.grid.f_I(layout.dof(1, interior_row))[0];
   ASSERT_LT(wall, 0.0);  // the pressure pushes the wall DOF into the wall
   const double expected_ratio = q == 3 ? expected_left_sum(3, 1, 2) / expected_left_sum(3, 0, 2) : 0.0;
   EXPECT_NEAR(next / wall, expected_ratio, sum_round_off);

@@ -96,7 +96,7 @@ TYPED_TEST(SingleParticleMotion, DofForceJumpAcrossAKnotIsFiniteForLinearAndVani
     const double V = before.particles.V_p[0];
     double jump = 0.0, jump_at_knot_dof = 0.0, rest = 0.0;
     for (DofIndex I = 0; I < before.grid.n_dofs(); ++I) {
-      jump = std::max(jump, (after.grid.f_I[I] - before.grid.f_I[I]).cwiseAbs().maxCoeff());
+      jump = std::max(jump, (after.grid.f_I(I) - before.grid.f_I(I)).cwiseAbs().maxCoeff());
       if (Q == 1 && before.dof_indices(I)[0] == knot_cell) {
         // The hat of the knot's DOF: f_x = P V ∂S/∂x goes from +S_rest/Δ to −S_rest/Δ.
         double s_rest = 1.0;
@@ -107,7 +107,7 @@ TYPED_TEST(SingleParticleMotion, DofForceJumpAcrossAKnotIsFiniteForLinearAndVani
         }
         if (s_rest > rest) {
           rest = s_rest;
-          jump_at_knot_dof = after.grid.f_I[I][0] - before.grid.f_I[I][0];
+          jump_at_knot_dof = after.grid.f_I(I)[0] - before.grid.f_I(I)[0];
         }
       }
     }

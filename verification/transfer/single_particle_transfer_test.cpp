@@ -61,9 +61,9 @@ TYPED_TEST(SingleParticleTransfer, P2GConservesMassMomentumAndGravityForce) {
     double mass = 0.0;
     Vec<D> momentum = Vec<D>::Zero(), force = Vec<D>::Zero();
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      mass += p.grid.m_I[I];
-      momentum += p.grid.mv_I[I];
-      force += p.grid.f_I[I];
+      mass += p.grid.m_I(I);
+      momentum += p.grid.mv_I(I);
+      force += p.grid.f_I(I);
     }
     EXPECT_NEAR(mass, m_p, s * m_p);
     for (int a = 0; a < D; ++a) {
@@ -87,9 +87,9 @@ TYPED_TEST(SingleParticleTransfer, G2PReturnsTheVelocityP2GProduced) {
     OneParticle<D, Q> p(x, v);
     p.p2g(g);
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      const double m_I = p.grid.m_I[I];
-      p.grid.v_I[I] = m_I > 0.0 ? Vec<D>(p.grid.mv_I[I] / m_I) : Vec<D>::Zero();
-      p.grid.a_I[I] = m_I > 0.0 ? Vec<D>(p.grid.f_I[I] / m_I) : Vec<D>::Zero();
+      const double m_I = p.grid.m_I(I);
+      p.grid.v_I[I] = m_I > 0.0 ? Vec<D>(p.grid.mv_I(I) / m_I) : Vec<D>::Zero();
+      p.grid.a_I[I] = m_I > 0.0 ? Vec<D>(p.grid.f_I(I) / m_I) : Vec<D>::Zero();
     }
     grid_to_particles(p.grid, p.weights, dt, Gate{}, dt, p.particles);
     const Vec<D> x_expected = x + dt * v, v_expected = v + dt * g;
@@ -179,8 +179,8 @@ TYPED_TEST(SingleParticleTransfer, InternalForcesSumToZeroAndTheirGrevilleMoment
     Vec<D> total = Vec<D>::Zero();
     Mat<D> moment = Mat<D>::Zero();
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      total += p.grid.f_I[I];
-      moment += p.grid.f_I[I] * p.greville(I).transpose();
+      total += p.grid.f_I(I);
+      moment += p.grid.f_I(I) * p.greville(I).transpose();
     }
     const Mat<D> expected = -sigma * p.particles.V_p[0];
     for (int r = 0; r < D; ++r) {
@@ -233,9 +233,9 @@ TYPED_TEST(SingleParticleTransfer, SlipWallsRemoveExactlyTheWallNormalMomentum) 
     const double m_p = p.particles.m_p[0];
     Vec<D> momentum = Vec<D>::Zero(), expected = m_p * (v + dt * g);
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      momentum += p.grid.m_I[I] * p.grid.v_I[I];
+      momentum += p.grid.m_I(I) * p.grid.v_I[I];
       for (int a = 0; a < D; ++a)
-        if (p.on_wall(I, a)) expected[a] -= p.grid.m_I[I] * (v[a] + dt * g[a]);
+        if (p.on_wall(I, a)) expected[a] -= p.grid.m_I(I) * (v[a] + dt * g[a]);
     }
     for (int a = 0; a < D; ++a)
       EXPECT_NEAR(momentum[a], expected[a], s * m_p * (v.norm() + dt * g.norm())) << "axis " << a;
@@ -276,12 +276,12 @@ TYPED_TEST(SingleParticleTransfer, RemapReturnsTheParticleVelocityExceptOnWallNo
     bool touches_wall = false, massless_gradient = false;
     for_each_stencil_dof(p.grid, p.weights[0], [&](DofIndex I, double, const Vec<D>& grad_S_Ip) {
       // A kink's slope is O(1/Δ); anything below 1e-8/Δ is round-off of an analytic zero.
-      massless_gradient = massless_gradient || (p.grid.m_I[I] == 0.0 && grad_S_Ip.norm() * shortest_cell<D>() > 1e-8);
+      massless_gradient = massless_gradient || (p.grid.m_I(I) == 0.0 && grad_S_Ip.norm() * shortest_cell<D>() > 1e-8);
     });
     const bool on_face = (x.array() == 0.0).any() || (x.array() == box_size<D>().array()).any();
     EXPECT_TRUE(!massless_gradient || Q == 1 || on_face) << "a massless DOF with a non-zero gradient inside";
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      if (!(p.grid.m_I[I] > 0.0)) continue;
+      if (!(p.grid.m_I(I) > 0.0)) continue;
       for (int a = 0; a < D; ++a) {
         touches_wall = touches_wall || p.on_wall(I, a);
         EXPECT_NEAR(p.grid.v_bar_I[I][a], p.on_wall(I, a) ? 0.0 : v[a], 4 * tol::eps * std::abs(v[a]))

@@ -26,7 +26,7 @@ class Grid {
   int n_cells(int axis) const { return n_cells_[static_cast<std::size_t>(axis)]; }
   /// DOFs per axis, N_a + q.
   int n_dofs(int axis) const { return n_dofs_[static_cast<std::size_t>(axis)]; }
-  std::size_t n_dofs() const { return m_I.size(); }
+  std::size_t n_dofs() const { return sums_I.size(); }
   std::size_t stride(int axis) const { return stride_[static_cast<std::size_t>(axis)]; }
   const std::array<KnotVector, Dim>& knot_vectors() const { return knots_; }
 
@@ -41,12 +41,23 @@ class Grid {
   /// Zero the fields that P2G accumulates into.
   void clear();
 
-  // DOF fields (SI units): mass (kg), momentum (kg m/s), force (N),
-  // velocity after the update v_I^{k+1} (m/s), acceleration (m/s²), remapped
-  // momentum and velocity of step 6 (eq. 13).
-  std::vector<double> m_I;
-  std::vector<Vec<Dim>> mv_I;
-  std::vector<Vec<Dim>> f_I;
+  /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
+  /// line in 3D) so that a particle's row of DOFs is one stream of stores and
+  /// a DOF's update can be whole-register multiply-adds:
+  /// 2D [m_I, 0, (mv)_I, f_I], 3D [m_I, (mv)_I, f_I, 0]. The zero slot, never
+  /// written, aligns the momentum or the force to SIMD registers.
+  using Sums = Eigen::Matrix<double, 2 * Dim + 2, 1>;
+  static constexpr int momentum_offset = Dim == 2 ? 2 : 1;
+  static constexpr int force_offset = 4;
+  /// m_I (kg), (mv)_I (kg m/s) and f_I (N) of the last P2G.
+  double m_I(DofIndex I) const { return sums_I[I][0]; }
+  auto mv_I(DofIndex I) const { return sums_I[I].template segment<Dim>(momentum_offset); }
+  auto f_I(DofIndex I) const { return sums_I[I].template segment<Dim>(force_offset); }
+
+  // DOF fields (SI units): the P2G sums, velocity after the update
+  // v_I^{k+1} (m/s), acceleration (m/s²), remapped momentum and velocity of
+  // step 6 (eq. 13).
+  std::vector<Sums> sums_I;
   std::vector<Vec<Dim>> v_I;
   std::vector<Vec<Dim>> a_I;
   std::vector<Vec<Dim>> mv_bar_I;

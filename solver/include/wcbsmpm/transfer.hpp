@@ -39,26 +39,51 @@ template <int Dim, int Order>
 void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
                        const StripSchedule& schedule, Grid<Dim>& grid) {
   grid.clear();
+  using Sums = typename Grid<Dim>::Sums;
+  constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
   schedule.for_each_particle([&](std::size_t p) {
     const auto& w = weights[p];
     const double m_p = particles.m_p[p];
     const Vec<Dim> mv_p = m_p * particles.v_p[p];
     const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
     // Row by row: σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}).
-    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-      const double m_row = S_t * m_p;
-      const Vec<Dim> mv_row = S_t * mv_p;
-      const Vec<Dim> along_x = S_t * sigmaV_p.col(0);
-      Vec<Dim> across = dS_t[0] * sigmaV_p.col(1);
-      if constexpr (Dim == 3) across += dS_t[1] * sigmaV_p.col(2);
-      for (int a = 0; a <= Order; ++a) {
-        const DofIndex I = I_row + static_cast<std::size_t>(a);
-        const double S_x = w.S[0][a], dS_x = w.dS[0][a];
-        grid.m_I[I] += S_x * m_row;
-        grid.mv_I[I] += S_x * mv_row;
-        grid.f_I[I] -= dS_x * along_x + S_x * across;
+    if constexpr (Order >= 3) {
+      // Whole records: a DOF of the row gets S_x·with_S_x + dS_x·with_dS_x,
+      // two or three register-wide multiply-adds and one record store. This
+      // costs a setup per particle (the vectors below) that pays off only on
+      // rows of four DOFs: against the per-field form, 3D at Δ = 0.02 m took
+      // 6 % less at q = 3, 4 % more at q = 2 and 15 % more at q = 1.
+      Sums mass_momentum = Sums::Zero();  // m_p and m_p v_p in their slots
+      mass_momentum[0] = m_p;
+      mass_momentum.template segment<Dim>(mv) = mv_p;
+      std::array<Sums, Dim> sigmaV_col;  // the columns of σ_p V_p in the force slots
+      for (std::size_t k = 0; k < Dim; ++k) {
+        sigmaV_col[k].setZero();
+        sigmaV_col[k].template segment<Dim>(f) = sigmaV_p.col(static_cast<int>(k));
       }
-    });
+      for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
+        Sums with_S_x = S_t * mass_momentum - dS_t[0] * sigmaV_col[1];
+        if constexpr (Dim == 3) with_S_x -= dS_t[1] * sigmaV_col[2];
+        const Sums with_dS_x = -S_t * sigmaV_col[0];
+        for (int a = 0; a <= Order; ++a)
+          grid.sums_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * with_S_x + w.dS[0][a] * with_dS_x;
+      });
+    } else {
+      for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
+        const double m_row = S_t * m_p;
+        const Vec<Dim> mv_row = S_t * mv_p;
+        const Vec<Dim> along_x = S_t * sigmaV_p.col(0);
+        Vec<Dim> across = dS_t[0] * sigmaV_p.col(1);
+        if constexpr (Dim == 3) across += dS_t[1] * sigmaV_p.col(2);
+        for (int a = 0; a <= Order; ++a) {
+          auto& sums = grid.sums_I[I_row + static_cast<std::size_t>(a)];
+          const double S_x = w.S[0][a], dS_x = w.dS[0][a];
+          sums[0] += S_x * m_row;
+          sums.template segment<Dim>(mv) += S_x * mv_row;
+          sums.template segment<Dim>(f) -= dS_x * along_x + S_x * across;
+        }
+      });
+    }
   });
 }
 
@@ -70,7 +95,9 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
   particles_to_grid(particles, weights, schedule, grid);
   schedule.for_each_particle([&](std::size_t p) {
     const Vec<Dim> mb_p = particles.m_p[p] * gravity;
-    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) { grid.f_I[I] += S_Ip * mb_p; });
+    for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) {
+      grid.sums_I[I].template segment<Dim>(Grid<Dim>::force_offset) += S_Ip * mb_p;
+    });
   });
 }
 
@@ -84,10 +111,10 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
 #pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
-    const double m_I = grid.m_I[I];
+    const double m_I = grid.m_I(I);
     if (m_I > mass_threshold) {
-      grid.a_I[I] = grid.f_I[I] / m_I + gravity;
-      grid.v_I[I] = grid.mv_I[I] / m_I + dt * grid.a_I[I];
+      grid.a_I[I] = grid.f_I(I) / m_I + gravity;
+      grid.v_I[I] = grid.mv_I(I) / m_I + dt * grid.a_I[I];
     } else {
       grid.a_I[I].setZero();
       grid.v_I[I].setZero();
@@ -157,7 +184,7 @@ void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& wall
 #pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
-    const double m_I = grid.m_I[I];
+    const double m_I = grid.m_I(I);
     if (m_I > mass_threshold)
       grid.v_bar_I[I] = grid.mv_bar_I[I] / m_I;
     else
