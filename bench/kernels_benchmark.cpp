@@ -107,7 +107,7 @@ void BM_GridToParticlesAndRemap(benchmark::State& b) {
   Particles<Dim> work = *s.particles;
   const Gate no_gate;
   for (auto _ : b) {
-    std::fill(s.grid->mv_bar_I.begin(), s.grid->mv_bar_I.end(), Vec<Dim>::Zero());
+    std::fill(s.grid->mv_bar_padded_I.begin(), s.grid->mv_bar_padded_I.end(), Grid<Dim>::Padded::Zero());
     in_parallel_region([&] {
       grid_to_particles_and_remap(s.weights, *s.schedule, s.dt, no_gate, 0.0, s.threshold, *s.walls, work, *s.grid);
     });

@@ -30,10 +30,9 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
     n *= static_cast<std::size_t>(n_dofs_[i]);
   }
   sums_I.assign(n, Sums::Zero());
-  v_I.assign(n, Vec<Dim>::Zero());
-  a_I.assign(n, Vec<Dim>::Zero());
-  mv_bar_I.assign(n, Vec<Dim>::Zero());
-  v_bar_I.assign(n, Vec<Dim>::Zero());
+  a_v_I.assign(n, Motion::Zero());
+  mv_bar_padded_I.assign(n, Padded::Zero());
+  v_bar_padded_I.assign(n, Padded::Zero());
 }
 
 template <int Dim>
@@ -45,7 +44,7 @@ void Grid<Dim>::clear() {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     sums_I[I].setZero();
-    mv_bar_I[I].setZero();
+    mv_bar_padded_I[I].setZero();
   }
 }
 

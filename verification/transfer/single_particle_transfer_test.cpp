@@ -88,8 +88,8 @@ TYPED_TEST(SingleParticleTransfer, G2PReturnsTheVelocityP2GProduced) {
     p.p2g(g);
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
       const double m_I = p.grid.m_I(I);
-      p.grid.v_I[I] = m_I > 0.0 ? Vec<D>(p.grid.mv_I(I) / m_I) : Vec<D>::Zero();
-      p.grid.a_I[I] = m_I > 0.0 ? Vec<D>(p.grid.f_I(I) / m_I) : Vec<D>::Zero();
+      p.grid.v_I(I) = m_I > 0.0 ? Vec<D>(p.grid.mv_I(I) / m_I) : Vec<D>::Zero();
+      p.grid.a_I(I) = m_I > 0.0 ? Vec<D>(p.grid.f_I(I) / m_I) : Vec<D>::Zero();
     }
     grid_to_particles(p.grid, p.weights, dt, Gate{}, dt, p.particles);
     const Vec<D> x_expected = x + dt * v, v_expected = v + dt * g;
@@ -116,8 +116,8 @@ TYPED_TEST(SingleParticleTransfer, G2PReproducesLinearFieldsExactly) {
     SCOPED_TRACE(where);
     OneParticle<D, Q> p(x, Vec<D>::Zero());
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      p.grid.v_I[I] = A * p.greville(I) + b;
-      p.grid.a_I[I] = B * p.greville(I) + c;
+      p.grid.v_I(I) = A * p.greville(I) + b;
+      p.grid.a_I(I) = B * p.greville(I) + c;
     }
     grid_to_particles(p.grid, p.weights, 1.0, Gate{}, 1.0, p.particles);
     const Vec<D> x_expected = x + A * x + b, v_expected = B * x + c;
@@ -142,7 +142,7 @@ TYPED_TEST(SingleParticleTransfer, StrainRateKernelReproducesLinearVelocityGradi
   for (const auto& [where, x] : test_positions<D>()) {
     SCOPED_TRACE(where);
     OneParticle<D, Q> p(x, Vec<D>::Zero(), Mat<D>::Zero(), 0.5, 0.5 / rho0);
-    for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) p.grid.v_bar_I[I] = A * p.greville(I) + b;
+    for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) p.grid.v_bar_I(I) = A * p.greville(I) + b;
     const Mat<D> L = velocity_gradient(p.grid, p.weights[0]);
     for (int r = 0; r < D; ++r)
       for (int c = 0; c < D; ++c) EXPECT_NEAR(L(r, c), A(r, c), bound) << "component " << r << c;
@@ -233,7 +233,7 @@ TYPED_TEST(SingleParticleTransfer, SlipWallsRemoveExactlyTheWallNormalMomentum) 
     const double m_p = p.particles.m_p[0];
     Vec<D> momentum = Vec<D>::Zero(), expected = m_p * (v + dt * g);
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
-      momentum += p.grid.m_I(I) * p.grid.v_I[I];
+      momentum += p.grid.m_I(I) * p.grid.v_I(I);
       for (int a = 0; a < D; ++a)
         if (p.on_wall(I, a)) expected[a] -= p.grid.m_I(I) * (v[a] + dt * g[a]);
     }
@@ -248,8 +248,8 @@ TYPED_TEST(SingleParticleTransfer, SlipWallsRemoveExactlyTheWallNormalMomentum) 
         p.basis.compute(y, w);
         double normal_velocity = 0.0, normal_acceleration = 0.0;
         for_each_stencil_dof(p.grid, w, [&](DofIndex I, double S_Ip, const Vec<D>&) {
-          normal_velocity += S_Ip * p.grid.v_I[I][a];
-          normal_acceleration += S_Ip * p.grid.a_I[I][a];
+          normal_velocity += S_Ip * p.grid.v_I(I)[a];
+          normal_acceleration += S_Ip * p.grid.a_I(I)[a];
         });
         EXPECT_NEAR(normal_velocity, 0.0, s * (v.norm() + dt * g.norm())) << "face " << face << " of axis " << a;
         EXPECT_NEAR(normal_acceleration, 0.0, s * g.norm()) << "face " << face << " of axis " << a;
@@ -284,7 +284,7 @@ TYPED_TEST(SingleParticleTransfer, RemapReturnsTheParticleVelocityExceptOnWallNo
       if (!(p.grid.m_I(I) > 0.0)) continue;
       for (int a = 0; a < D; ++a) {
         touches_wall = touches_wall || p.on_wall(I, a);
-        EXPECT_NEAR(p.grid.v_bar_I[I][a], p.on_wall(I, a) ? 0.0 : v[a], 4 * tol::eps * std::abs(v[a]))
+        EXPECT_NEAR(p.grid.v_bar_I(I)[a], p.on_wall(I, a) ? 0.0 : v[a], 4 * tol::eps * std::abs(v[a]))
             << "DOF " << I << ", axis " << a;
       }
     }

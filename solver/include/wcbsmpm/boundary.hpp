@@ -18,9 +18,11 @@ class SlipWalls {
   explicit SlipWalls(const Grid<Dim>& grid);
 
   /// Zero the wall-normal component of a DOF field (velocity or acceleration).
-  void apply(std::vector<Vec<Dim>>& field) const {
+  /// offset: where the vector starts in a field of DOF records.
+  template <class Record>
+  void apply(std::vector<Record>& field, int offset = 0) const {
     for (int a = 0; a < Dim; ++a)
-      for (const DofIndex I : wall_dofs_[static_cast<std::size_t>(a)]) field[I][a] = 0.0;
+      for (const DofIndex I : wall_dofs_[static_cast<std::size_t>(a)]) field[I][offset + a] = 0.0;
   }
 
   /// DOFs on the two walls normal to axis a.

@@ -54,14 +54,30 @@ class Grid {
   auto mv_I(DofIndex I) const { return sums_I[I].template segment<Dim>(momentum_offset); }
   auto f_I(DofIndex I) const { return sums_I[I].template segment<Dim>(force_offset); }
 
-  // DOF fields (SI units): the P2G sums, velocity after the update
-  // v_I^{k+1} (m/s), acceleration (m/s²), remapped momentum and velocity of
-  // step 6 (eq. 13).
+  /// A DOF vector padded to whole SIMD registers: Vec<2> itself in 2D, four
+  /// doubles in 3D, the fourth never written and 0.
+  static constexpr int padded = Dim == 2 ? 2 : 4;
+  using Padded = Eigen::Matrix<double, padded, 1>;
+  /// What G2P reads on one DOF, [a_I, v_I^{k+1}], each padded: one record,
+  /// so that a DOF's share of step 5 is one or two register-wide
+  /// multiply-adds.
+  using Motion = Eigen::Matrix<double, 2 * padded, 1>;
+  /// a_I (m/s²) and v_I^{k+1} (m/s) of the last grid update.
+  auto a_I(DofIndex I) { return a_v_I[I].template head<Dim>(); }
+  auto a_I(DofIndex I) const { return a_v_I[I].template head<Dim>(); }
+  auto v_I(DofIndex I) { return a_v_I[I].template segment<Dim>(padded); }
+  auto v_I(DofIndex I) const { return a_v_I[I].template segment<Dim>(padded); }
+  /// Remapped momentum (kg m/s) and velocity (m/s) of step 6 (eq. 13).
+  auto mv_bar_I(DofIndex I) { return mv_bar_padded_I[I].template head<Dim>(); }
+  auto mv_bar_I(DofIndex I) const { return mv_bar_padded_I[I].template head<Dim>(); }
+  auto v_bar_I(DofIndex I) { return v_bar_padded_I[I].template head<Dim>(); }
+  auto v_bar_I(DofIndex I) const { return v_bar_padded_I[I].template head<Dim>(); }
+
+  // DOF fields, stored for the kernels; read them through the accessors above.
   std::vector<Sums> sums_I;
-  std::vector<Vec<Dim>> v_I;
-  std::vector<Vec<Dim>> a_I;
-  std::vector<Vec<Dim>> mv_bar_I;
-  std::vector<Vec<Dim>> v_bar_I;
+  std::vector<Motion> a_v_I;
+  std::vector<Padded> mv_bar_padded_I;
+  std::vector<Padded> v_bar_padded_I;
 
  private:
   Vec<Dim> size_;

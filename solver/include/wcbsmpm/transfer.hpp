@@ -112,18 +112,20 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto I = static_cast<std::size_t>(i);
     const double m_I = grid.m_I(I);
+    auto a_I = grid.a_I(I);
+    auto v_I = grid.v_I(I);
     if (m_I > mass_threshold) {
-      grid.a_I[I] = grid.f_I(I) / m_I + gravity;
-      grid.v_I[I] = grid.mv_I(I) / m_I + dt * grid.a_I[I];
+      a_I = grid.f_I(I) / m_I + gravity;
+      v_I = grid.mv_I(I) / m_I + dt * a_I;
     } else {
-      grid.a_I[I].setZero();
-      grid.v_I[I].setZero();
+      a_I.setZero();
+      v_I.setZero();
     }
   }
 #pragma omp single
   {
-    walls.apply(grid.a_I);
-    walls.apply(grid.v_I);
+    walls.apply(grid.a_v_I);
+    walls.apply(grid.a_v_I, Grid<Dim>::padded);
   }
 }
 
@@ -138,19 +140,16 @@ void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, 
 template <int Dim, int Order>
 inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt, const Gate& gate,
                              double t_new, Particles<Dim>& particles, std::size_t p) {
-  Vec<Dim> a_p = Vec<Dim>::Zero(), v_p = Vec<Dim>::Zero();
+  using Motion = typename Grid<Dim>::Motion;
+  Motion a_v_p = Motion::Zero();  // [Σ S_Ip a_I, Σ S_Ip v_I^{k+1}]
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
-    Vec<Dim> a_row = Vec<Dim>::Zero(), v_row = Vec<Dim>::Zero();
-    for (int a = 0; a <= Order; ++a) {
-      a_row += w.S[0][a] * grid.a_I[I_row + static_cast<std::size_t>(a)];
-      v_row += w.S[0][a] * grid.v_I[I_row + static_cast<std::size_t>(a)];
-    }
-    a_p += S_t * a_row;
-    v_p += S_t * v_row;
+    Motion a_v_row = Motion::Zero();
+    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * grid.a_v_I[I_row + static_cast<std::size_t>(a)];
+    a_v_p += S_t * a_v_row;
   });
   const double x_old = particles.x_p[p][0];
-  particles.v_p[p] += dt * a_p;
-  particles.x_p[p] += dt * v_p;
+  particles.v_p[p] += dt * a_v_p.template head<Dim>();
+  particles.x_p[p] += dt * a_v_p.template segment<Dim>(Grid<Dim>::padded);
   gate.enforce(x_old, particles.x_p[p], particles.v_p[p], t_new);
 }
 
@@ -170,10 +169,12 @@ void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<
 template <int Dim, int Order>
 inline void scatter_remapped_momentum(const Particles<Dim>& particles, const ParticleWeights<Dim, Order>& w,
                                       std::size_t p, Grid<Dim>& grid) {
-  const Vec<Dim> mv_p = particles.m_p[p] * particles.v_p[p];
+  using Padded = typename Grid<Dim>::Padded;
+  Padded mv_p = Padded::Zero();
+  mv_p.template head<Dim>() = particles.m_p[p] * particles.v_p[p];
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
-    const Vec<Dim> mv_row = S_t * mv_p;
-    for (int a = 0; a <= Order; ++a) grid.mv_bar_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
+    const Padded mv_row = S_t * mv_p;
+    for (int a = 0; a <= Order; ++a) grid.mv_bar_padded_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
   });
 }
 
@@ -186,12 +187,12 @@ void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& wall
     const auto I = static_cast<std::size_t>(i);
     const double m_I = grid.m_I(I);
     if (m_I > mass_threshold)
-      grid.v_bar_I[I] = grid.mv_bar_I[I] / m_I;
+      grid.v_bar_padded_I[I] = grid.mv_bar_padded_I[I] / m_I;
     else
-      grid.v_bar_I[I].setZero();
+      grid.v_bar_padded_I[I].setZero();
   }
 #pragma omp single
-  walls.apply(grid.v_bar_I);
+  walls.apply(grid.v_bar_padded_I);
 }
 
 /// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
@@ -225,18 +226,20 @@ void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>&
 template <int Dim, int Order>
 Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w) {
   // Row by row: Σ_a v̄ ⊗ ∇S = (S_t Σ_a dS_x v̄) e_xᵀ + Σ_k dS_t[k] (Σ_a S_x v̄) e_{k+1}ᵀ.
-  Mat<Dim> L = Mat<Dim>::Zero();
+  // L is summed with padded columns (register-wide) and cut to Dim × Dim.
+  using Padded = typename Grid<Dim>::Padded;
+  Eigen::Matrix<double, Grid<Dim>::padded, Dim> L = decltype(L)::Zero();
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-    Vec<Dim> with_dS_x = Vec<Dim>::Zero(), with_S_x = Vec<Dim>::Zero();
+    Padded with_dS_x = Padded::Zero(), with_S_x = Padded::Zero();
     for (int a = 0; a <= Order; ++a) {
-      const Vec<Dim>& v = grid.v_bar_I[I_row + static_cast<std::size_t>(a)];
+      const Padded& v = grid.v_bar_padded_I[I_row + static_cast<std::size_t>(a)];
       with_dS_x += w.dS[0][a] * v;
       with_S_x += w.S[0][a] * v;
     }
     L.col(0) += S_t * with_dS_x;
     for (int k = 1; k < Dim; ++k) L.col(k) += dS_t[static_cast<std::size_t>(k - 1)] * with_S_x;
   });
-  return L;
+  return L.template topRows<Dim>();
 }
 
 /// Steps 7–9 for particle p: Δε_p = Δt/2 (L + Lᵀ) (eq. 14),
