@@ -50,7 +50,7 @@ const std::vector<KeySpec>& case_keys() {
       {"output.dt", "float", "s", "time.end/200", "> 0", "probe sampling interval (probes.csv)"},
       {"output.vtu_dt", "float", "s", "0", ">= 0", "VTU snapshot interval; 0 = only output.snapshot_times"},
       {"output.snapshot_times", "array of floats", "s", "[]", "each in [0, time.end]", "extra snapshot times"},
-      {"output.snapshot_csv", "boolean", "-", "false", "true/false", "also write each snapshot as CSV (x, y(, z), vx, vy(, vz), speed, p, rho)"},
+      {"output.snapshot_csv", "boolean", "-", "false", "true/false", "also write each snapshot as CSV (x, y(, z), vx, vy(, vz), speed, p, rho, id: the particle's index at creation)"},
       {"numerics.mass_threshold", "float", "-", "1.0e-4", "[0, 1)", "DOFs with m_I below this fraction of the smallest particle mass are empty (skipped: a DOF at the edge of a lone particle's support gets a_I = f_I/m_I, unbounded as m_I → 0, which can throw the particle out of the box; 1e-9 did so at q = 3, Δ = 0.01 m)"},
       {"numerics.density_bounds", "array of floats", "-", "[0.2, 5.0]", "0 <= min < 1 < max", "the run stops if ρ/ρ0 leaves this range"},
   };

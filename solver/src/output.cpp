@@ -108,6 +108,8 @@ void write_snapshot_vtu(const std::filesystem::path& path, const Particles<Dim>&
   for (std::size_t p = 0; p < n; ++p) fmt::format_to(out, "{:.9g}\n", particles.pressure_p[p]);
   fmt::format_to(out, "</DataArray>\n<DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">\n");
   for (std::size_t p = 0; p < n; ++p) fmt::format_to(out, "{:.9g}\n", particles.rho_p[p]);
+  fmt::format_to(out, "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n");
+  for (std::size_t p = 0; p < n; ++p) fmt::format_to(out, "{}\n", particles.id_p[p]);
   fmt::format_to(out, "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
   write_file_atomically(path, fmt::to_string(b));
 }
@@ -117,14 +119,14 @@ void write_snapshot_csv(const std::filesystem::path& path, const Particles<Dim>&
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
   fmt::format_to(out, "# particle snapshot at t = {:.9g} s; SI units (m, m/s, Pa, kg/m^3)\n", time);
-  const std::string header = Dim == 2 ? "x,y,vx,vy,speed,p,rho\n" : "x,y,z,vx,vy,vz,speed,p,rho\n";
+  const std::string header = Dim == 2 ? "x,y,vx,vy,speed,p,rho,id\n" : "x,y,z,vx,vy,vz,speed,p,rho,id\n";
   b.append(header.data(), header.data() + header.size());
   for (std::size_t p = 0; p < particles.n_particles(); ++p) {
     const auto& x = particles.x_p[p];
     const auto& v = particles.v_p[p];
     for (int a = 0; a < Dim; ++a) fmt::format_to(out, "{:.9g},", x[a]);
     for (int a = 0; a < Dim; ++a) fmt::format_to(out, "{:.9g},", v[a]);
-    fmt::format_to(out, "{:.9g},{:.9g},{:.9g}\n", v.norm(), particles.pressure_p[p], particles.rho_p[p]);
+    fmt::format_to(out, "{:.9g},{:.9g},{:.9g},{}\n", v.norm(), particles.pressure_p[p], particles.rho_p[p], particles.id_p[p]);
   }
   write_file_atomically(path, fmt::to_string(b));
 }

@@ -112,7 +112,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     for (const auto& gauge : config.gauges)
       row.push_back(water_level(state, gauge.x_m, 0.5 * spacing[0], config.gauge_gap_cells * spacing[0], scratch) / h0);
     for (const auto& gauge : config.gauges) row.push_back(top_of_band(state, gauge.x_m, 0.5 * spacing[0]) / h0);
-    const Totals tot = totals(state);
+    const Totals tot = totals(state, scratch);
     for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
     probes.row(row);
     last_sampled_step = stepper.n_steps();
@@ -161,7 +161,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   long long next_sample = restarting ? progress.next_sample : 1;
   auto last_progress = wall_start;
   const double c0 = config.sound_speed_m_per_s;
-  if (config.cfl) dt = *config.cfl * h_min / (c0 + totals(state).max_speed);
+  if (config.cfl) dt = *config.cfl * h_min / (c0 + totals(state, scratch).max_speed);
   if (!restarting) {
     sample();
     if (snapshot_due(0.5 * dt)) snapshot();
@@ -169,7 +169,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const long long first_step = stepper.n_steps();
 
   while (stepper.time() < config.end_time_s - 0.5 * dt) {
-    const double max_speed = (config.cfl || stepper.n_steps() % 100 == 0) ? totals(state).max_speed : -1.0;
+    const double max_speed = (config.cfl || stepper.n_steps() % 100 == 0) ? totals(state, scratch).max_speed : -1.0;
     if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + max_speed), config.end_time_s - stepper.time());
     if (max_speed >= 0.0) max_cfl_seen = std::max(max_cfl_seen, dt * (c0 + max_speed) / h_min);
 
@@ -209,7 +209,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
         const auto& x = state.x_p[p];
         const auto& v = state.v_p[p];
         reason = fmt::format("{} at step {}, t = {:.9g} s: particle {} at x = ({}), v = ({}), rho = {:.9g}, p = {:.9g}",
-                             stepper.failure().what, stepper.n_steps(), stepper.time(), p,
+                             stepper.failure().what, stepper.n_steps(), stepper.time(), state.id_p[p],
                              fmt::join(x.data(), x.data() + Dim, ", "), fmt::join(v.data(), v.data() + Dim, ", "),
                              state.rho_p[p], state.pressure_p[p]);
         write_snapshot_vtu(out / "snapshots/failure.vtu", state, stepper.time());

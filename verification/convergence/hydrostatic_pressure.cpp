@@ -53,8 +53,9 @@ HydrostaticResult run(const CaseConfig& config, double end_time, HydrostaticStar
                           config.max_density_ratio * config.rho0_kg_per_m3};
   Stepper<2, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<2>(config.gravity_m_per_s2),
                             make_gate(config), config.relative_mass_threshold, checks);
+  std::vector<double> scratch;
   const TaitHydrostatics exact{config.rho0_kg_per_m3, config.sound_speed_m_per_s, config.gamma,
-                               -config.gravity_m_per_s2[1], totals(stepper.particles()).mass / width};
+                               -config.gravity_m_per_s2[1], totals(stepper.particles(), scratch).mass / width};
   const double dt = *config.time_step_s;
   const auto steps = static_cast<long long>(std::llround(end_time / dt));
   // About 100 samples of the error over the run.
@@ -69,7 +70,7 @@ HydrostaticResult run(const CaseConfig& config, double end_time, HydrostaticStar
       r.error_time_max = std::max(r.error_time_max, pressure_error(stepper.particles(), exact));
   }
   r.error = pressure_error(stepper.particles(), exact);
-  r.max_speed = totals(stepper.particles()).max_speed;
+  r.max_speed = totals(stepper.particles(), scratch).max_speed;
   return r;
 }
 

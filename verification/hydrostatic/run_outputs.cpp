@@ -32,11 +32,24 @@ long long RunOutputs::n_steps() const { return read_manifest(directory_)["n_step
 
 Snapshot RunOutputs::snapshot(long long step) const {
   const std::string path = directory_ + fmt::format("/snapshots/particles_{:09d}.csv", step);
+  const std::vector<double> id = read_column(path, "id");
+  const std::vector<double> x = read_column(path, "x"), y = read_column(path, "y"), speed = read_column(path, "speed"),
+                            p = read_column(path, "p");
+  const std::size_t n = id.size();
   Snapshot s;
-  s.x = read_column(path, "x");
-  s.y = read_column(path, "y");
-  s.speed = read_column(path, "speed");
-  s.p = read_column(path, "p");
+  s.x.assign(n, std::nan(""));
+  s.y = s.speed = s.p = s.x;
+  std::vector<bool> seen(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(id[k]);
+    if (id[k] < 0 || i >= n || static_cast<double>(i) != id[k] || seen[i])
+      throw std::runtime_error(path + ": the ids are not a permutation of 0.." + std::to_string(n - 1));
+    seen[i] = true;
+    s.x[i] = x[k];
+    s.y[i] = y[k];
+    s.speed[i] = speed[k];
+    s.p[i] = p[k];
+  }
   return s;
 }
 

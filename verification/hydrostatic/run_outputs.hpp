@@ -6,7 +6,8 @@
 
 namespace wcbsmpm::verification::hydrostatic {
 
-/// The particles of a 2D CSV snapshot (output.snapshot_csv), in particle order.
+/// The particles of a 2D CSV snapshot (output.snapshot_csv), in id order
+/// (entry i is the particle created i-th, wherever the solver has moved it).
 struct Snapshot {
   std::vector<double> x, y;    ///< position (m)
   std::vector<double> speed;   ///< |v_p| (m/s)

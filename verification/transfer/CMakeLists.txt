@@ -9,3 +9,7 @@ gtest_discover_tests(single_particle_transfer_test PROPERTIES LABELS transfer
 # The stepper's fused passes and parallel region against the separate kernels (sets its own thread counts).
 wcbsmpm_gtest(fused_passes_test transfer fused_passes_test.cpp)
 gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)
+
+# The stepper's reordering of the particles for locality: fields move with their particle, ids name them.
+wcbsmpm_gtest(particle_order_test transfer particle_order_test.cpp)
+gtest_discover_tests(particle_order_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)

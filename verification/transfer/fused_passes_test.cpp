@@ -39,6 +39,7 @@ long differing_fields(int threads, int n_steps) {
   const SlipWalls<Dim> walls(grid);
   StripSchedule schedule(grid, Order);
   std::vector<ParticleWeights<Dim, Order>> weights(particles.n_particles());
+  typename Particles<Dim>::SortBuffers sort_buffers;
   const double threshold = stepper.mass_threshold();
 
   const int threads_before = omp_get_max_threads();
@@ -54,6 +55,10 @@ long differing_fields(int threads, int n_steps) {
     grid_to_particles(grid, weights, dt, stepper.gate(), stepper.time(), particles);
     remap_velocity(particles, weights, schedule, threshold, walls, grid);
     update_stress(grid, weights, dt, fluid, particles);
+    if (k % Stepper<Dim, Order>::sort_interval == 0) {  // as the stepper reorders its particles
+      particles.sort_by(schedule.order(), sort_buffers);
+      schedule.forget_order();
+    }
   }
   omp_set_num_threads(threads_before);
   const Particles<Dim>& fused = stepper.particles();

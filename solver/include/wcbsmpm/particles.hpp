@@ -3,6 +3,7 @@
 
 #include "wcbsmpm/types.hpp"
 
+#include <cstddef>
 #include <vector>
 
 namespace wcbsmpm {
@@ -19,6 +20,9 @@ struct Particles {
   std::vector<double> V_p;        ///< volume (m³)
   std::vector<double> pressure_p; ///< Tait pressure P_p (Pa)
   std::vector<Mat<Dim>> sigma_p;  ///< Cauchy stress (Pa)
+  /// Index at creation. The stepper reorders the particles for memory
+  /// locality (sort_by); outputs and messages name a particle by its id.
+  std::vector<std::size_t> id_p;
 
   std::size_t n_particles() const { return x_p.size(); }
 
@@ -33,6 +37,45 @@ struct Particles {
     V_p.push_back(mass / density);
     pressure_p.push_back(pressure);
     sigma_p.push_back(-pressure * Mat<Dim>::Identity());
+    id_p.push_back(id_p.size());
+  }
+
+  /// Spare arrays for sort_by, one per field type, reused from call to call.
+  struct SortBuffers {
+    std::vector<Vec<Dim>> vectors;
+    std::vector<double> scalars;
+    std::vector<Mat<Dim>> matrices;
+    std::vector<std::size_t> indices;
+    /// Sized for n particles, so that sort_by allocates nothing.
+    void reserve(std::size_t n) {
+      vectors.reserve(n);
+      scalars.reserve(n);
+      matrices.reserve(n);
+      indices.reserve(n);
+    }
+  };
+
+  /// Reorder: the particle now at index k is the one that was at order[k]
+  /// (order: a permutation of 0..n-1). Every field moves with it; each field
+  /// swaps its storage with a spare of `buffers`.
+  void sort_by(const std::vector<std::size_t>& order, SortBuffers& buffers) {
+    permute(x_p, order, buffers.vectors);
+    permute(X_p, order, buffers.vectors);
+    permute(v_p, order, buffers.vectors);
+    permute(m_p, order, buffers.scalars);
+    permute(rho_p, order, buffers.scalars);
+    permute(V_p, order, buffers.scalars);
+    permute(pressure_p, order, buffers.scalars);
+    permute(sigma_p, order, buffers.matrices);
+    permute(id_p, order, buffers.indices);
+  }
+
+ private:
+  template <class T>
+  static void permute(std::vector<T>& field, const std::vector<std::size_t>& order, std::vector<T>& spare) {
+    spare.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) spare[k] = field[order[k]];
+    field.swap(spare);
   }
 };
 

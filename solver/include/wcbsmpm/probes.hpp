@@ -71,12 +71,17 @@ struct Totals {
   double max_density = 0.0;
 };
 
+/// The mass is summed in id order (through `scratch`, reused between calls),
+/// whatever order the stepper keeps the particles in: constant particle
+/// masses give the same double at every sample.
 template <int Dim>
-Totals totals(const Particles<Dim>& particles) {
+Totals totals(const Particles<Dim>& particles, std::vector<double>& scratch) {
   Totals t;
+  scratch.resize(particles.n_particles());
+  for (std::size_t p = 0; p < particles.n_particles(); ++p) scratch[particles.id_p[p]] = particles.m_p[p];
+  for (const double m : scratch) t.mass += m;
   for (std::size_t p = 0; p < particles.n_particles(); ++p) {
     const double m = particles.m_p[p], v2 = particles.v_p[p].squaredNorm();
-    t.mass += m;
     t.kinetic_energy += 0.5 * m * v2;
     t.momentum_x += m * particles.v_p[p][0];
     t.momentum_y += m * particles.v_p[p][1];

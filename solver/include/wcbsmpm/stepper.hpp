@@ -23,7 +23,7 @@ namespace wcbsmpm {
 struct StepFailure {
   bool failed = false;
   std::string what;                 ///< "non-finite state", "particle left the box", "density out of range"
-  std::size_t particle = 0;         ///< first offending particle
+  std::size_t particle = 0;         ///< index of the first offending particle (its id: id_p[particle])
 };
 
 /// Sanity bounds checked after every step.
@@ -53,6 +53,7 @@ class Stepper {
     double m_min = std::numeric_limits<double>::infinity();
     for (const double m : particles_.m_p) m_min = std::min(m_min, m);
     mass_threshold_ = relative_mass_threshold * (particles_.n_particles() ? m_min : 1.0);
+    sort_buffers_.reserve(particles_.n_particles());
   }
 
   /// Advance by dt (s): steps 1–9 with the weights of x_p^k, in one
@@ -61,8 +62,15 @@ class Stepper {
     advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
     const double t_new = time_;
     in_parallel_region([&] { run_kernels(dt, t_new); });
+    if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
     ++n_steps_;
   }
+
+  /// Steps between two reorderings of the particles (sort_particles): in 50
+  /// steps at the CFL limit of the sound speed, a particle moves less than a
+  /// cell, a fraction of a strip. The sort costs about one pass over the
+  /// particle arrays, under 2 % of the steps between two sorts.
+  static constexpr std::int64_t sort_interval = 50;
 
   double time() const { return time_; }
   std::int64_t n_steps() const { return n_steps_; }
@@ -91,6 +99,19 @@ class Stepper {
     const double t = time_ + y;
     clock_error_ = (t - time_) - y;
     time_ = t;
+  }
+
+  // Put the particles in the strip order of the last schedule build: each
+  // particle loop then streams the particle arrays, and a thread's slab is
+  // one block of them. The next build sees the particles already in order,
+  // so the order stays close to the strip order. Measured (bench --scaling,
+  // q = 2, 1 thread, one sort at the start): at 1e5 and 1e6 particles the
+  // step took 70 and 70 ns per particle instead of 96 and 120, and the cost
+  // per particle varied by 1.18x from 1e3 to 1e6 particles instead of 1.88x.
+  // The order is the same for any thread count; ids keep particles named.
+  void sort_particles() {
+    particles_.sort_by(schedule_.order(), sort_buffers_);
+    schedule_.forget_order();
   }
 
   // Steps 1–9 and the check, by every thread of the calling region (or by the
@@ -157,6 +178,7 @@ class Stepper {
   SlipWalls<Dim> walls_;
   StripSchedule schedule_;
   std::vector<ParticleWeights<Dim, Order>> weights_;
+  typename Particles<Dim>::SortBuffers sort_buffers_;
   double mass_threshold_ = 0.0;
   double time_ = 0.0;
   double clock_error_ = 0.0;

@@ -93,6 +93,12 @@ class StripSchedule {
   /// The k-th particle in strip order (k in index order before the first build).
   std::size_t particle(std::size_t k, std::size_t n) const { return order_.size() == n ? order_[k] : k; }
 
+  /// The strip order of the last build: particle indices, strip by strip.
+  const std::vector<std::size_t>& order() const { return order_; }
+  /// After the caller put the particles in order(): index order is the strip
+  /// order now, and particle(k, n) = k until the next build.
+  void forget_order() { order_.clear(); }
+
   int n_strips() const { return n_strips_; }
 
  private:
