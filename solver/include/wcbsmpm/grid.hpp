@@ -44,8 +44,8 @@ class Grid {
   /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
   /// line in 3D) so that a particle's row of DOFs is one stream of stores and
   /// a DOF's update can be whole-register multiply-adds:
-  /// 2D [m_I, 0, (mv)_I, f_I], 3D [m_I, (mv)_I, f_I, 0]. The zero slot, never
-  /// written, aligns the momentum or the force to SIMD registers.
+  /// 2D [m_I, 0, (mv)_I, f_I], 3D [m_I, (mv)_I, f_I, 0]. The slot that stays
+  /// 0 aligns the momentum or the force to SIMD registers.
   using Sums = Eigen::Matrix<double, 2 * Dim + 2, 1>;
   static constexpr int momentum_offset = Dim == 2 ? 2 : 1;
   static constexpr int force_offset = 4;
@@ -55,7 +55,7 @@ class Grid {
   auto f_I(DofIndex I) const { return sums_I[I].template segment<Dim>(force_offset); }
 
   /// A DOF vector padded to whole SIMD registers: Vec<2> itself in 2D, four
-  /// doubles in 3D, the fourth never written and 0.
+  /// doubles in 3D, the fourth staying 0.
   static constexpr int padded = Dim == 2 ? 2 : 4;
   using Padded = Eigen::Matrix<double, padded, 1>;
   /// What G2P reads on one DOF, [a_I, v_I^{k+1}], each padded: one record,
