@@ -161,7 +161,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   long long next_sample = restarting ? progress.next_sample : 1;
   auto last_progress = wall_start;
   const double c0 = config.sound_speed_m_per_s;
-  if (config.cfl) dt = *config.cfl * h_min / (c0 + totals(state, scratch).max_speed);
+  if (config.cfl) dt = *config.cfl * h_min / (c0 + max_speed(state));
   if (!restarting) {
     sample();
     if (snapshot_due(0.5 * dt)) snapshot();
@@ -169,9 +169,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const long long first_step = stepper.n_steps();
 
   while (stepper.time() < config.end_time_s - 0.5 * dt) {
-    const double max_speed = (config.cfl || stepper.n_steps() % 100 == 0) ? totals(state, scratch).max_speed : -1.0;
-    if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + max_speed), config.end_time_s - stepper.time());
-    if (max_speed >= 0.0) max_cfl_seen = std::max(max_cfl_seen, dt * (c0 + max_speed) / h_min);
+    const double fastest = (config.cfl || stepper.n_steps() % 100 == 0) ? max_speed(state) : -1.0;
+    if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + fastest), config.end_time_s - stepper.time());
+    if (fastest >= 0.0) max_cfl_seen = std::max(max_cfl_seen, dt * (c0 + fastest) / h_min);
 
     const auto t0 = clock::now();
     stepper.step(dt);

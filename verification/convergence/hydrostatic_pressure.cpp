@@ -70,7 +70,7 @@ HydrostaticResult run(const CaseConfig& config, double end_time, HydrostaticStar
       r.error_time_max = std::max(r.error_time_max, pressure_error(stepper.particles(), exact));
   }
   r.error = pressure_error(stepper.particles(), exact);
-  r.max_speed = totals(stepper.particles(), scratch).max_speed;
+  r.max_speed = max_speed(stepper.particles());
   return r;
 }
 

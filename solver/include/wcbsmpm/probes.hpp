@@ -71,6 +71,15 @@ struct Totals {
   double max_density = 0.0;
 };
 
+/// Largest particle speed |v_p| (m/s): all the step loop needs (the CFL time
+/// step and its record), without the sums of totals().
+template <int Dim>
+double max_speed(const Particles<Dim>& particles) {
+  double v2_max = 0.0;
+  for (const auto& v : particles.v_p) v2_max = std::max(v2_max, v.squaredNorm());
+  return std::sqrt(v2_max);
+}
+
 /// The mass is summed in id order (through `scratch`, reused between calls),
 /// whatever order the stepper keeps the particles in: constant particle
 /// masses give the same double at every sample.
@@ -85,10 +94,10 @@ Totals totals(const Particles<Dim>& particles, std::vector<double>& scratch) {
     t.kinetic_energy += 0.5 * m * v2;
     t.momentum_x += m * particles.v_p[p][0];
     t.momentum_y += m * particles.v_p[p][1];
-    t.max_speed = std::max(t.max_speed, std::sqrt(v2));
     t.min_density = std::min(t.min_density, particles.rho_p[p]);
     t.max_density = std::max(t.max_density, particles.rho_p[p]);
   }
+  t.max_speed = max_speed(particles);
   return t;
 }
 
