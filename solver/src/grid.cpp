@@ -39,10 +39,13 @@ template <int Dim>
 void Grid<Dim>::clear() {
   // Shared out over the calling region's threads: a serial clear is a tenth
   // of a 2-thread step at Δ = 0.01 m.
-  const auto n = static_cast<std::ptrdiff_t>(n_dofs());
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const auto I = static_cast<std::size_t>(i);
+  clear(thread_block(n_dofs()));
+#pragma omp barrier
+}
+
+template <int Dim>
+void Grid<Dim>::clear(IndexBlock block) {
+  for (DofIndex I = block.begin; I < block.end; ++I) {
     sums_I[I].setZero();
     mv_bar_padded_I[I].setZero();
   }

@@ -2,8 +2,10 @@
 #pragma once
 
 #include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/types.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace wcbsmpm {
@@ -21,11 +23,22 @@ class SlipWalls {
   /// offset: where the vector starts in a field of DOF records.
   template <class Record>
   void apply(std::vector<Record>& field, int offset = 0) const {
-    for (int a = 0; a < Dim; ++a)
-      for (const DofIndex I : wall_dofs_[static_cast<std::size_t>(a)]) field[I][offset + a] = 0.0;
+    apply(field, offset, {0, field.size()});
   }
 
-  /// DOFs on the two walls normal to axis a.
+  /// The same on the wall DOFs in [block.begin, block.end) only: a thread
+  /// applies the walls to the DOFs it has just updated, with no barrier
+  /// between (the lists are in ascending DOF order).
+  template <class Record>
+  void apply(std::vector<Record>& field, int offset, IndexBlock block) const {
+    for (int a = 0; a < Dim; ++a) {
+      const std::vector<DofIndex>& dofs = wall_dofs_[static_cast<std::size_t>(a)];
+      for (auto I = std::lower_bound(dofs.begin(), dofs.end(), block.begin); I != dofs.end() && *I < block.end; ++I)
+        field[*I][offset + a] = 0.0;
+    }
+  }
+
+  /// DOFs on the two walls normal to axis a, in ascending order.
   const std::vector<DofIndex>& wall_dofs(int axis) const { return wall_dofs_[static_cast<std::size_t>(axis)]; }
 
  private:

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "wcbsmpm/knot_vector.hpp"
+#include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/types.hpp"
 #include "wcbsmpm/weights.hpp"
 
@@ -38,8 +39,11 @@ class Grid {
     return I;
   }
 
-  /// Zero the fields that P2G accumulates into.
+  /// Zero the fields that P2G accumulates into. In a parallel region each
+  /// thread zeroes its thread_block of the DOFs, then all meet at a barrier.
   void clear();
+  /// Zero them on the DOFs [block.begin, block.end) only, without a barrier.
+  void clear(IndexBlock block);
 
   /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
   /// line in 3D) so that a particle's row of DOFs is one stream of stores and

@@ -61,7 +61,12 @@ class Stepper {
   void step(double dt) {
     advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
     const double t_new = time_;
+    const int threads = region_threads();
+    schedule_.prepare(particles_.n_particles(), threads);
+    const std::size_t n = particles_.n_particles();
+    first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
     in_parallel_region([&] { run_kernels(dt, t_new); });
+    report_first_bad_particle();
     if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
     ++n_steps_;
   }
@@ -116,11 +121,15 @@ class Stepper {
 
   // Steps 1–9 and the check, by every thread of the calling region (or by the
   // calling thread outside one). Steps 5–6 and 7–9 + check are each one pass
-  // over the particles (the same results as the separate kernels, bit for bit).
+  // over the particles (the same results as the separate kernels, bit for
+  // bit). Six barriers: two in the build, one after each of P2G, the grid
+  // update, G2P + remap and the remapped velocity; the region's end is the
+  // seventh.
   void run_kernels(double dt, double t_new) {
-    compute_weights(basis_, particles_, schedule_, weights_);
+    compute_weights(basis_, particles_, weights_);     // no barrier: the build reads the same blocks
+    grid_.clear(thread_block(grid_.n_dofs()));         // no barrier: the build's two come before P2G
     schedule_.build(weights_);
-    particles_to_grid(particles_, weights_, schedule_, grid_);                    // steps 1–2
+    scatter_particles_to_grid(particles_, weights_, schedule_, grid_);            // steps 1–2
     update_grid(dt, mass_threshold_, gravity_, walls_, grid_);                    // steps 3–4
     grid_to_particles_and_remap(weights_, schedule_, dt, gate_, t_new, mass_threshold_, walls_, particles_,
                                 grid_);                                            // steps 5–6
@@ -128,44 +137,41 @@ class Stepper {
   }
 
   // Steps 7–9 and the after-step sanity check of each particle: finite state,
-  // inside the box, density in range. The first offending particle (lowest
-  // index) is reported: per-thread minima, then the smallest.
+  // inside the box, density in range. Each thread records the lowest index of
+  // each kind of offence among its particles; no barrier (the region's end).
   void update_stress_and_check(double dt) {
-    const auto n = static_cast<std::ptrdiff_t>(particles_.n_particles());
+    const std::size_t n = particles_.n_particles();
     const Vec<Dim> size = grid_.size();
-#pragma omp single
-    first_bad_ = {n, n, n};
-    std::ptrdiff_t bad_finite = n, bad_box = n, bad_density = n;
-    // Each thread its own particles (StripSchedule::for_each_owned_particle, without the barrier).
-#pragma omp for schedule(static) nowait
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      const std::size_t p = schedule_.particle(static_cast<std::size_t>(k), particles_.n_particles());
-      const auto i = static_cast<std::ptrdiff_t>(p);
+    std::array<std::size_t, 3> bad = {n, n, n};  // non-finite, outside the box, density out of range
+    schedule_.for_each_owned_particle(n, [&](std::size_t p) {
       update_particle_stress(grid_, weights_[p], dt, fluid_, particles_, p);
       const Vec<Dim>& x = particles_.x_p[p];
       const double rho = particles_.rho_p[p];
       // One sum: a NaN or an infinity in any entry makes it non-finite (Eigen's allFinite() was an out-of-line
       // call per vector, 13 % of a q = 1 step).
       if (!std::isfinite(x.sum() + particles_.v_p[p].sum() + rho + particles_.sigma_p[p].sum()))
-        bad_finite = std::min(bad_finite, i);
+        bad[0] = std::min(bad[0], p);
       else if ((x.array() < 0.0).any() || (x.array() > size.array()).any())
-        bad_box = std::min(bad_box, i);
+        bad[1] = std::min(bad[1], p);
       else if (rho < checks_.min_density || rho > checks_.max_density)
-        bad_density = std::min(bad_density, i);
-    }
-#pragma omp critical(wcbsmpm_step_check)
-    {
-      first_bad_[0] = std::min(first_bad_[0], bad_finite);
-      first_bad_[1] = std::min(first_bad_[1], bad_box);
-      first_bad_[2] = std::min(first_bad_[2], bad_density);
-    }
-#pragma omp barrier
-#pragma omp single
-    {
-      if (first_bad_[0] < n) failure_ = {true, "non-finite state", static_cast<std::size_t>(first_bad_[0])};
-      else if (first_bad_[1] < n) failure_ = {true, "particle left the box", static_cast<std::size_t>(first_bad_[1])};
-      else if (first_bad_[2] < n) failure_ = {true, "density out of range", static_cast<std::size_t>(first_bad_[2])};
-    }
+        bad[2] = std::min(bad[2], p);
+    });
+    first_bad_[static_cast<std::size_t>(thread_index())] = bad;
+  }
+
+  // After the region: the first offending particle (lowest index) of the
+  // first kind of offence found, over all threads' records.
+  void report_first_bad_particle() {
+    const std::size_t n = particles_.n_particles();
+    std::array<std::size_t, 3> first = {n, n, n};
+    for (const auto& bad : first_bad_)
+      for (std::size_t kind = 0; kind < 3; ++kind) first[kind] = std::min(first[kind], bad[kind]);
+    static const char* const what[3] = {"non-finite state", "particle left the box", "density out of range"};
+    for (std::size_t kind = 0; kind < 3; ++kind)
+      if (first[kind] < n) {
+        failure_ = {true, what[kind], first[kind]};
+        return;
+      }
   }
 
   Grid<Dim> grid_;
@@ -184,7 +190,7 @@ class Stepper {
   double clock_error_ = 0.0;
   std::int64_t n_steps_ = 0;
   StepFailure failure_;
-  std::array<std::ptrdiff_t, 3> first_bad_{};  // non-finite, outside the box, density out of range
+  std::vector<std::array<std::size_t, 3>> first_bad_;  // [thread]: lowest index of each kind of offence
 };
 
 }  // namespace wcbsmpm

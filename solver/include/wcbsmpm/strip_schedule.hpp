@@ -2,102 +2,163 @@
 #pragma once
 
 #include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/weights.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <cstdint>
+#include <memory>
+#include <thread>
 #include <vector>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace wcbsmpm {
 
 /// Groups particles into strips of `width` ≥ q+1 cells along x. A particle in
 /// strip s writes only DOFs of x-index [s·w, s·w + 2q], so strips s and s+2
-/// never share a DOF: all even strips can run in parallel, then all odd ones.
-/// Every DOF receives its contributions in the same order (even strip, then
-/// odd strip, each in ascending particle index) whatever the thread count,
-/// so results are bit-identical for any number of threads.
+/// never share a DOF: a DOF gets contributions from at most one even and one
+/// odd strip. Every DOF receives them in the same order (the even strip's
+/// particles, then the odd strip's, each in ascending particle index)
+/// whatever the thread count, so results are bit-identical for any number of
+/// threads.
 ///
 /// Ownership: each thread of the step's region owns a slab of consecutive
 /// strips holding about 1/T of the particles, and runs every particle loop
-/// of the step on its own slab: the scatters (colour by colour inside the
-/// slab) and the per-particle loops (for_each_owned_particle, the same split
-/// of the strip order). A particle's data and its DOFs then stay in one
-/// core's cache from step to step; only the DOFs at a slab edge are shared.
-/// (Measured, 2D q = 1, Δ = 0.01 m, P2G: strips handed out round-robin or
-/// dynamically took 1.1–1.6 times the 1-thread time on 2 threads, as the
-/// DOF rows moved between the cores each colour.) The width is at least 8
-/// cells: DOFs are stored x fastest, and strips of q+1 cells put the DOFs of
-/// two threads in every cache line of a grid row.
+/// of the step on its own slab: the scatters (for_each_particle) and the
+/// per-particle loops (for_each_owned_particle, the same split of the strip
+/// order). A particle's data and its DOFs then stay in one core's cache from
+/// step to step; only the DOFs at a slab edge are shared. (Measured, 2D
+/// q = 1, Δ = 0.01 m, P2G: strips handed out round-robin or dynamically took
+/// 1.1–1.6 times the 1-thread time on 2 threads, as the DOF rows moved
+/// between the cores each colour.) The width is at least 8 cells: DOFs are
+/// stored x fastest, and strips of q+1 cells put the DOFs of two threads in
+/// every cache line of a grid row.
 class StripSchedule {
  public:
   template <int Dim>
   StripSchedule(const Grid<Dim>& grid, int order)
       : width_(std::max(order + 1, 8)),
         n_strips_((grid.n_cells(axis) + width_ - 1) / width_),
-        offsets_(static_cast<std::size_t>(n_strips_) + 1) {}
+        offsets_(static_cast<std::size_t>(n_strips_) + 1),
+        done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))) {}
 
-  /// Bin the particles by the x-cell of their stencil (a stable counting
-  /// sort, O(n), no allocation after the first call) and split the strips
-  /// among the threads of the calling region. Called by every thread of the
-  /// region (or outside one): the strips in parallel, the sort on one thread.
-  template <int Dim, int Order>
-  void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
-    const std::size_t n = weights.size();
-#pragma omp single
+  /// Size the buffers for n particles and a region of `threads` threads.
+  /// build() inside a region of more than one thread needs it done before
+  /// the region (resizing there would race); outside one, build() does it.
+  void prepare(std::size_t n, int threads) {
+    const auto T = static_cast<std::size_t>(threads), S = static_cast<std::size_t>(n_strips_);
     strip_of_.resize(n);
-    for_each_owned_particle(n, [&](std::size_t p) { strip_of_[p] = std::min(weights[p].first[axis] / width_, n_strips_ - 1); });
-#pragma omp single
-    {
-      std::fill(offsets_.begin(), offsets_.end(), 0);
-      for (const int s : strip_of_) ++offsets_[static_cast<std::size_t>(s) + 1];
-      for (int s = 0; s < n_strips_; ++s) offsets_[static_cast<std::size_t>(s) + 1] += offsets_[static_cast<std::size_t>(s)];
-      order_.resize(n);
-      cursor_.assign(offsets_.begin(), offsets_.end() - 1);
-      for (std::size_t p = 0; p < n; ++p) order_[cursor_[static_cast<std::size_t>(strip_of_[p])]++] = p;
-      split_among(team_size());
+    order_.resize(n);
+    if (counts_.size() < T * S) {
+      counts_.resize(T * S);
+      cursors_.resize(T * S);
+      calls_.resize(T * calls_stride);
     }
+    slab_begin_.reserve(T + 1);
   }
 
-  /// f(p) for every particle, for a scatter: even strips, barrier, odd
-  /// strips, barrier; each thread the strips of its slab.
+  /// Bin the particles by the x-cell of their stencil (a stable counting
+  /// sort, O(n), no allocation once prepared) and split the strips among the
+  /// threads of the calling region. Called by every thread of the region (or
+  /// outside one). Each thread bins its thread_block of the particles, whose
+  /// weights it may have computed just before without a barrier; per-thread
+  /// counts and a prefix sum over (strip, thread) put every particle where a
+  /// serial stable sort would. Two barriers.
+  template <int Dim, int Order>
+  void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
+    const std::size_t n = weights.size(), S = static_cast<std::size_t>(n_strips_);
+    const int T = team_size(), t = thread_index();
+    if (T == 1) prepare(n, 1);
+    assert(order_.size() == n && counts_.size() >= static_cast<std::size_t>(T) * S);
+    const IndexBlock mine = thread_block(n, t, T);
+    std::size_t* count = &counts_[static_cast<std::size_t>(t) * S];
+    std::fill(count, count + S, std::size_t{0});
+    for (std::size_t p = mine.begin; p < mine.end; ++p) {
+      const int s = std::min(weights[p].first[axis] / width_, n_strips_ - 1);
+      strip_of_[p] = s;
+      ++count[static_cast<std::size_t>(s)];
+    }
+    calls_[static_cast<std::size_t>(t) * calls_stride] = 0;
+#pragma omp barrier
+    // Strip s, thread t starts after all of strips < s and thread < t's part of s.
+    std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * S];
+    std::size_t start = 0;
+    for (std::size_t s = 0; s < S; ++s) {
+      if (t == 0) offsets_[s] = start;
+      for (int u = 0; u < T; ++u) {
+        if (u == t) cursor[s] = start;
+        start += counts_[static_cast<std::size_t>(u) * S + s];
+      }
+    }
+    for (std::size_t p = mine.begin; p < mine.end; ++p) order_[cursor[static_cast<std::size_t>(strip_of_[p])]++] = p;
+    if (t == 0) {
+      offsets_[S] = start;
+      split_among(T);
+      ordered_ = true;
+      ++n_builds_;
+    }
+#pragma omp barrier
+  }
+
+  /// f(p) for every particle, for a scatter; a barrier at the end. Each
+  /// thread takes the strips of its slab: first its even strips, those at
+  /// the slab's edges first, then its odd strips, those at the edges last.
+  /// An odd strip at an edge shares DOFs with an even strip of the next slab
+  /// and waits for that one strip (a flag), not for a barrier: measured, one
+  /// barrier per colour had one core waiting for the other 17–23 % of a
+  /// 2-thread step.
   template <class F>
   void for_each_particle(F&& f) const {
-    const int T = team_size();
-    const bool split = slab_begin_.size() == static_cast<std::size_t>(T) + 1;
-    const int t = thread();
-    for (int colour = 0; colour < 2; ++colour) {
-      if (split) {
-        for (int s = slab_begin_[static_cast<std::size_t>(t)]; s < slab_begin_[static_cast<std::size_t>(t) + 1]; ++s)
-          if (s % 2 == colour) for_strip(s, f);
-#pragma omp barrier
-      } else {  // not built by this team: strips round-robin
+    const int T = team_size(), t = thread_index();
+    if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) {  // not built by this team: strips round-robin
+      for (int colour = 0; colour < 2; ++colour) {
 #pragma omp for schedule(static, 1)
         for (int s = colour; s < n_strips_; s += 2) for_strip(s, f);
       }
+      return;
     }
+    // This call's mark, larger than any earlier one's: the builds counted
+    // above, the calls since the last build below.
+    const std::uint64_t mark = (n_builds_ << 20) + ++calls_[static_cast<std::size_t>(t) * calls_stride];
+    const int first = slab_begin_[static_cast<std::size_t>(t)], last = slab_begin_[static_cast<std::size_t>(t) + 1];
+    const auto even = [&](int s) {
+      for_strip(s, f);
+      done_[static_cast<std::size_t>(s)].store(mark, std::memory_order_release);
+    };
+    const auto odd_at_edge = [&](int s) {
+      wait_for(s - 1, mark);
+      wait_for(s + 1, mark);
+      for_strip(s, f);
+    };
+    if (first < last) {
+      const bool one_strip = last - first == 1;
+      if (first % 2 == 0) even(first);
+      if (!one_strip && (last - 1) % 2 == 0) even(last - 1);
+      for (int s = first + 2 - first % 2; s < last - 1; s += 2) even(s);
+      for (int s = first + 1 + first % 2; s < last - 1; s += 2) for_strip(s, f);  // its neighbours are ours, done
+      if (first % 2 == 1) odd_at_edge(first);
+      if (!one_strip && (last - 1) % 2 == 1) odd_at_edge(last - 1);
+    }
+#pragma omp barrier
   }
 
   /// f(p) for every particle, each thread the particles of (about) its slab,
-  /// in strip order; a barrier at the end. Before the first build, in index
-  /// order.
+  /// in strip order (index order when not ordered); no barrier at the end.
   template <class F>
   void for_each_owned_particle(std::size_t n, F&& f) const {
-    const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < count; ++k) f(particle(static_cast<std::size_t>(k), n));
+    const IndexBlock mine = thread_block(n);
+    for (std::size_t k = mine.begin; k < mine.end; ++k) f(particle(k));
   }
 
-  /// The k-th particle in strip order (k in index order before the first build).
-  std::size_t particle(std::size_t k, std::size_t n) const { return order_.size() == n ? order_[k] : k; }
+  /// The k-th particle in strip order (k itself when not ordered).
+  std::size_t particle(std::size_t k) const { return ordered_ ? order_[k] : k; }
 
   /// The strip order of the last build: particle indices, strip by strip.
   const std::vector<std::size_t>& order() const { return order_; }
   /// After the caller put the particles in order(): index order is the strip
-  /// order now, and particle(k, n) = k until the next build.
-  void forget_order() { order_.clear(); }
+  /// order now, and particle(k) = k until the next build.
+  void forget_order() { ordered_ = false; }
 
   int n_strips() const { return n_strips_; }
 
@@ -107,15 +168,21 @@ class StripSchedule {
     for (std::size_t k = offsets_[static_cast<std::size_t>(s)]; k < offsets_[static_cast<std::size_t>(s) + 1]; ++k) f(order_[k]);
   }
 
+  // Until strip s (if there is one) has been scattered in the call marked `mark`.
+  void wait_for(int s, std::uint64_t mark) const {
+    if (s < 0 || s >= n_strips_) return;
+    for (int spins = 0; done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) < mark; ++spins)
+      if (spins > 1000) std::this_thread::yield();  // more threads than cores: let the one we wait for run
+  }
+
   // Slab t: strips [slab_begin_[t], slab_begin_[t+1]), the strip boundary
-  // nearest to where the static split of for_each_owned_particle puts the
-  // start of thread t's particles (chunks of ⌈n/T⌉).
+  // nearest to where thread_block puts the start of thread t's particles.
   void split_among(int T) {
     slab_begin_.assign(static_cast<std::size_t>(T) + 1, n_strips_);
     slab_begin_[0] = 0;
-    const std::size_t n = order_.size(), chunk = (n + static_cast<std::size_t>(T) - 1) / static_cast<std::size_t>(T);
+    const std::size_t n = order_.size();
     for (int t = 1; t < T; ++t) {
-      const std::size_t target = std::min(n, chunk * static_cast<std::size_t>(t));
+      const std::size_t target = thread_block(n, t, T).begin;
       const auto it = std::lower_bound(offsets_.begin(), offsets_.end(), target);
       auto s = static_cast<int>(it - offsets_.begin());
       if (s > 0 && target - offsets_[static_cast<std::size_t>(s) - 1] < offsets_[static_cast<std::size_t>(s)] - target) --s;
@@ -123,29 +190,20 @@ class StripSchedule {
     }
   }
 
-  static int team_size() {
-#ifdef _OPENMP
-    return omp_get_num_threads();
-#else
-    return 1;
-#endif
-  }
-  static int thread() {
-#ifdef _OPENMP
-    return omp_get_thread_num();
-#else
-    return 0;
-#endif
-  }
-
   static constexpr int axis = 0;
+  static constexpr std::size_t calls_stride = 8;  // one cache line per thread's counter
   int width_;
   int n_strips_;
   std::vector<std::size_t> offsets_;
-  std::vector<std::size_t> cursor_;
+  std::vector<std::size_t> counts_;   // [thread][strip]: particles of the thread's block in the strip
+  std::vector<std::size_t> cursors_;  // [thread][strip]: where the thread puts its next particle of the strip
   std::vector<int> strip_of_;
   std::vector<std::size_t> order_;
+  bool ordered_ = false;
   std::vector<int> slab_begin_;  // T+1 entries for the team that built it
+  std::uint64_t n_builds_ = 0;
+  mutable std::vector<std::uint64_t> calls_;                // [thread · calls_stride]: scatters since the last build
+  std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: mark of the last scatter of the (even) strip
 };
 
 }  // namespace wcbsmpm

@@ -1,8 +1,9 @@
 // Particle–grid transfers of one WC-BSMPM step, one kernel each (paper eqs. 5–14).
 //
-// The kernels share out their loops with orphaned OpenMP worksharing: called
-// by every thread of a parallel region (Stepper::step), they split the work
-// and end in a barrier; called outside one, they run on the calling thread.
+// The kernels share out their loops among the threads of a parallel region
+// (thread_block, StripSchedule): called by every thread of the region
+// (Stepper::step), they split the work and end in a barrier (compute_weights
+// excepted); called outside one, they run on the calling thread.
 #pragma once
 
 #include "wcbsmpm/boundary.hpp"
@@ -15,30 +16,24 @@
 
 namespace wcbsmpm {
 
-/// S_Ip and ∇S_Ip of every particle at its position x_p^k.
+/// S_Ip and ∇S_Ip of every particle at its position x_p^k: each thread its
+/// thread_block of the particles, no barrier at the end (StripSchedule::build
+/// reads the same blocks, and its barriers publish the weights).
 template <int Dim, int Order>
 void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>& particles,
                      std::vector<ParticleWeights<Dim, Order>>& weights) {
-  const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t p = 0; p < n; ++p) basis.compute(particles.x_p[static_cast<std::size_t>(p)], weights[static_cast<std::size_t>(p)]);
-}
-
-/// The same, each thread for the particles it owns in the schedule (those it
-/// handled in the last step: their data stays in its cache).
-template <int Dim, int Order>
-void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>& particles, const StripSchedule& schedule,
-                     std::vector<ParticleWeights<Dim, Order>>& weights) {
-  schedule.for_each_owned_particle(particles.n_particles(), [&](std::size_t p) { basis.compute(particles.x_p[p], weights[p]); });
+  const IndexBlock mine = thread_block(particles.n_particles());
+  for (std::size_t p = mine.begin; p < mine.end; ++p) basis.compute(particles.x_p[p], weights[p]);
 }
 
 /// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6) and internal force
 /// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs. The body force of eq. 8,
 /// Σ S_Ip m_p b, is m_I b for a uniform b and is added by update_grid().
+/// The sums are added to those on the grid: scatter_particles_to_grid() on a
+/// cleared grid (Grid::clear), or particles_to_grid(), which clears it first.
 template <int Dim, int Order>
-void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
-                       const StripSchedule& schedule, Grid<Dim>& grid) {
-  grid.clear();
+void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                               const StripSchedule& schedule, Grid<Dim>& grid) {
   using Sums = typename Grid<Dim>::Sums;
   constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
   schedule.for_each_particle([&](std::size_t p) {
@@ -87,6 +82,14 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
   });
 }
 
+/// Steps 1–2 on a grid cleared first.
+template <int Dim, int Order>
+void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
+                       const StripSchedule& schedule, Grid<Dim>& grid) {
+  grid.clear();
+  scatter_particles_to_grid(particles, weights, schedule, grid);
+}
+
 /// Steps 1–2 with the body force summed over particles as written in eq. 8,
 /// Σ S_Ip m_p b (for a non-uniform b; pair with the update_grid() without b).
 template <int Dim, int Order>
@@ -107,10 +110,9 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
 /// and acceleration.
 template <int Dim>
 void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
-  const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const auto I = static_cast<std::size_t>(i);
+  // Each thread its block of DOFs, then the walls on the block: one barrier.
+  const IndexBlock mine = thread_block(grid.n_dofs());
+  for (DofIndex I = mine.begin; I < mine.end; ++I) {
     const double m_I = grid.m_I(I);
     auto a_I = grid.a_I(I);
     auto v_I = grid.v_I(I);
@@ -122,11 +124,9 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
       v_I.setZero();
     }
   }
-#pragma omp single
-  {
-    walls.apply(grid.a_v_I);
-    walls.apply(grid.a_v_I, Grid<Dim>::padded);
-  }
+  walls.apply(grid.a_v_I, 0, mine);
+  walls.apply(grid.a_v_I, Grid<Dim>::padded, mine);
+#pragma omp barrier
 }
 
 /// Steps 3–4 when f_I already holds the body force (eq. 8 summed over particles).
@@ -181,18 +181,16 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
 /// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on v̄_I.
 template <int Dim>
 void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
-  const auto n = static_cast<std::ptrdiff_t>(grid.n_dofs());
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const auto I = static_cast<std::size_t>(i);
+  const IndexBlock mine = thread_block(grid.n_dofs());  // as in update_grid
+  for (DofIndex I = mine.begin; I < mine.end; ++I) {
     const double m_I = grid.m_I(I);
     if (m_I > mass_threshold)
       grid.v_bar_padded_I[I] = grid.mv_bar_padded_I[I] / m_I;
     else
       grid.v_bar_padded_I[I].setZero();
   }
-#pragma omp single
-  walls.apply(grid.v_bar_padded_I);
+  walls.apply(grid.v_bar_padded_I, 0, mine);
+#pragma omp barrier
 }
 
 /// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
