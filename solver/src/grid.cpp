@@ -1,4 +1,4 @@
-// Grid<Dim> and SlipWalls<Dim>: construction of the DOF space and its wall DOFs.
+// Grid<Dim> and SlipWalls<Dim>: construction of the DOF space and of its walls.
 #include "wcbsmpm/boundary.hpp"
 #include "wcbsmpm/grid.hpp"
 
@@ -39,30 +39,20 @@ template <int Dim>
 void Grid<Dim>::clear() {
   // Shared out over the calling region's threads: a serial clear is a tenth
   // of a 2-thread step at Δ = 0.01 m.
-  clear(thread_block(n_dofs()));
+  clear(all_dofs().with_columns(thread_block(static_cast<std::size_t>(n_dofs_[0]))));
 #pragma omp barrier
 }
 
 template <int Dim>
-void Grid<Dim>::clear(IndexBlock block) {
-  for (DofIndex I = block.begin; I < block.end; ++I) {
+void Grid<Dim>::clear(const DofBox<Dim>& box) {
+  for_each_dof(box, [&](DofIndex I) {
     sums_I[I].setZero();
     mv_bar_padded_I[I].setZero();
-  }
+  });
 }
 
 template <int Dim>
-SlipWalls<Dim>::SlipWalls(const Grid<Dim>& grid) {
-  for (DofIndex I = 0; I < grid.n_dofs(); ++I) {
-    DofIndex rest = I;
-    for (int a = 0; a < Dim; ++a) {
-      const auto n = static_cast<DofIndex>(grid.n_dofs(a));
-      const DofIndex i = rest % n;
-      rest /= n;
-      if (i == 0 || i == n - 1) wall_dofs_[static_cast<std::size_t>(a)].push_back(I);
-    }
-  }
-}
+SlipWalls<Dim>::SlipWalls(const Grid<Dim>& grid) : stride_(grid.strides()), all_(grid.all_dofs()) {}
 
 template class Grid<2>;
 template class Grid<3>;

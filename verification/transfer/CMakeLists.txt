@@ -13,3 +13,7 @@ gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)
 # The stepper's reordering of the particles for locality: fields move with their particle, ids name them.
 wcbsmpm_gtest(particle_order_test transfer particle_order_test.cpp)
 gtest_discover_tests(particle_order_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The grid loops on the DOFs the stencils cover (StripSchedule::grid_box): particles moved across the grid.
+wcbsmpm_gtest(grid_box_test transfer grid_box_test.cpp)
+gtest_discover_tests(grid_box_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)

@@ -24,7 +24,9 @@ CaseConfig dam_break(int order) {
 }
 
 // Steps the stepper on `threads` threads and, beside it, the separate kernels on one thread, n_steps times from
-// the same state; returns the number of particle fields that differ in any bit.
+// the same state; returns the number of particle fields and DOF records that differ in any bit. The DOF records
+// check that the stepper's grid loops, which visit only the DOFs the stencils cover (StripSchedule::grid_box),
+// leave every other DOF as the separate kernels' loops over all DOFs do.
 template <int Dim, int Order>
 long differing_fields(int threads, int n_steps) {
   const CaseConfig config = dam_break<Dim>(Order);
@@ -69,6 +71,13 @@ long differing_fields(int threads, int n_steps) {
     differing += fused.V_p[p] != particles.V_p[p];
     differing += fused.sigma_p[p] != particles.sigma_p[p];
   }
+  const Grid<Dim>& fused_grid = stepper.grid();
+  for (DofIndex I = 0; I < grid.n_dofs(); ++I) {
+    differing += fused_grid.sums_I[I] != grid.sums_I[I];
+    differing += fused_grid.a_v_I[I] != grid.a_v_I[I];
+    differing += fused_grid.mv_bar_padded_I[I] != grid.mv_bar_padded_I[I];
+    differing += fused_grid.v_bar_padded_I[I] != grid.v_bar_padded_I[I];
+  }
   EXPECT_FALSE(stepper.failure().failed);
   return differing;
 }
@@ -78,8 +87,10 @@ long differing_fields(int threads, int n_steps) {
 // ASan + UBSan (ci/sanitize.sh), where 2000 + 500 steps took 54 s.
 constexpr int n_steps_2d = 500, n_steps_3d = 150;
 
+// Three threads on two cores: a slab with a neighbour on each side, and a thread that waits for a strip
+// of one that is not running.
 TEST(FusedPasses, EqualTheSeparateKernelsBitForBitIn2D) {
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     SCOPED_TRACE(threads);
     EXPECT_EQ((differing_fields<2, 1>(threads, n_steps_2d)), 0);
     EXPECT_EQ((differing_fields<2, 2>(threads, n_steps_2d)), 0);

@@ -5,7 +5,7 @@
 #include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/types.hpp"
 
-#include <algorithm>
+#include <array>
 #include <vector>
 
 namespace wcbsmpm {
@@ -23,26 +23,28 @@ class SlipWalls {
   /// offset: where the vector starts in a field of DOF records.
   template <class Record>
   void apply(std::vector<Record>& field, int offset = 0) const {
-    apply(field, offset, {0, field.size()});
+    apply(field, offset, all_);
   }
 
-  /// The same on the wall DOFs in [block.begin, block.end) only: a thread
+  /// The same on the DOFs of a box only (Grid::for_each_dof): a thread
   /// applies the walls to the DOFs it has just updated, with no barrier
-  /// between (the lists are in ascending DOF order).
+  /// between.
   template <class Record>
-  void apply(std::vector<Record>& field, int offset, IndexBlock block) const {
+  void apply(std::vector<Record>& field, int offset, const DofBox<Dim>& box) const {
     for (int a = 0; a < Dim; ++a) {
-      const std::vector<DofIndex>& dofs = wall_dofs_[static_cast<std::size_t>(a)];
-      for (auto I = std::lower_bound(dofs.begin(), dofs.end(), block.begin); I != dofs.end() && *I < block.end; ++I)
-        field[*I][offset + a] = 0.0;
+      const std::size_t last = all_.range[static_cast<std::size_t>(a)].end - 1;
+      for (const std::size_t wall : {std::size_t{0}, last}) {
+        DofBox<Dim> on_wall = box;  // the box's DOFs of index `wall` along a
+        IndexBlock& r = on_wall.range[static_cast<std::size_t>(a)];
+        r = {std::max(r.begin, wall), std::min(r.end, wall + 1)};
+        for_each_dof_in_box(on_wall, stride_, [&](DofIndex I) { field[I][offset + a] = 0.0; });
+      }
     }
   }
 
-  /// DOFs on the two walls normal to axis a, in ascending order.
-  const std::vector<DofIndex>& wall_dofs(int axis) const { return wall_dofs_[static_cast<std::size_t>(axis)]; }
-
  private:
-  std::array<std::vector<DofIndex>, Dim> wall_dofs_;
+  std::array<std::size_t, Dim> stride_;
+  DofBox<Dim> all_;  // of the DOFs, those of index 0 and n − 1 along an axis are on its walls
 };
 
 /// A thin vertical plate at x = position that rises at `speed` from t = 0,

@@ -6,10 +6,55 @@
 #include "wcbsmpm/types.hpp"
 #include "wcbsmpm/weights.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
 namespace wcbsmpm {
+
+/// A box of DOFs: per-axis index ranges [begin, end).
+template <int Dim>
+struct DofBox {
+  std::array<IndexBlock, Dim> range;
+
+  bool empty() const {
+    for (const IndexBlock& r : range)
+      if (r.begin >= r.end) return true;
+    return false;
+  }
+  /// The DOFs of this box whose x-index is in `columns`.
+  DofBox with_columns(IndexBlock columns) const {
+    DofBox box = *this;
+    box.range[0] = {std::max(range[0].begin, columns.begin), std::min(range[0].end, columns.end)};
+    return box;
+  }
+  /// The smallest box holding both.
+  static DofBox hull(const DofBox& a, const DofBox& b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    DofBox box;
+    for (std::size_t i = 0; i < Dim; ++i)
+      box.range[i] = {std::min(a.range[i].begin, b.range[i].begin), std::max(a.range[i].end, b.range[i].end)};
+    return box;
+  }
+};
+
+/// f(I) for every DOF of a box, row by row along x (I = Σ_a i_a stride[a]). A
+/// thread's share of a grid loop is the box of DOFs that the particles'
+/// stencils cover, cut to the columns its own particles scatter to
+/// (StripSchedule::grid_box).
+template <int Dim, class Strides, class F>
+void for_each_dof_in_box(const DofBox<Dim>& box, const Strides& stride, F&& f) {
+  if (box.empty()) return;
+  const IndexBlock x = box.range[0], y = box.range[1];
+  const IndexBlock z = Dim == 3 ? box.range[Dim - 1] : IndexBlock{0, 1};
+  const std::size_t z_stride = Dim == 3 ? stride[Dim - 1] : 0;
+  for (std::size_t k = z.begin; k < z.end; ++k)
+    for (std::size_t j = y.begin; j < y.end; ++j) {
+      const DofIndex row = j * stride[1] + k * z_stride;
+      for (DofIndex I = row + x.begin; I < row + x.end; ++I) f(I);
+    }
+}
 
 /// The box [0, L_0] × … of the computation, its cells and its DOFs.
 /// Fields are stored as structures of arrays, indexed by the flat DOF index
@@ -29,6 +74,7 @@ class Grid {
   int n_dofs(int axis) const { return n_dofs_[static_cast<std::size_t>(axis)]; }
   std::size_t n_dofs() const { return sums_I.size(); }
   std::size_t stride(int axis) const { return stride_[static_cast<std::size_t>(axis)]; }
+  const std::array<std::size_t, Dim>& strides() const { return stride_; }
   const std::array<KnotVector, Dim>& knot_vectors() const { return knots_; }
 
   /// Flat index of the first DOF of a particle's stencil.
@@ -39,11 +85,24 @@ class Grid {
     return I;
   }
 
+  /// Every DOF.
+  DofBox<Dim> all_dofs() const {
+    DofBox<Dim> box;
+    for (std::size_t a = 0; a < Dim; ++a) box.range[a] = {0, static_cast<std::size_t>(n_dofs_[a])};
+    return box;
+  }
+
+  /// f(I) for every DOF of a box (for_each_dof_in_box).
+  template <class F>
+  void for_each_dof(const DofBox<Dim>& box, F&& f) const {
+    for_each_dof_in_box(box, stride_, f);
+  }
+
   /// Zero the fields that P2G accumulates into. In a parallel region each
-  /// thread zeroes its thread_block of the DOFs, then all meet at a barrier.
+  /// thread zeroes a band of columns, then all meet at a barrier.
   void clear();
-  /// Zero them on the DOFs [block.begin, block.end) only, without a barrier.
-  void clear(IndexBlock block);
+  /// Zero them on the DOFs of a box only, without a barrier.
+  void clear(const DofBox<Dim>& box);
 
   /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
   /// line in 3D) so that a particle's row of DOFs is one stream of stores and

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <array>
 #include <cassert>
+#include <climits>
 #include <cstdint>
 #include <memory>
 #include <thread>
@@ -38,10 +40,13 @@ class StripSchedule {
  public:
   template <int Dim>
   StripSchedule(const Grid<Dim>& grid, int order)
-      : width_(std::max(order + 1, 8)),
+      : order_q_(order),
+        width_(std::max(order + 1, 8)),
         n_strips_((grid.n_cells(axis) + width_ - 1) / width_),
         offsets_(static_cast<std::size_t>(n_strips_) + 1),
-        done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))) {}
+        done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))) {
+    for (std::size_t a = 0; a < Dim; ++a) box_[a] = previous_box_[a] = grid.all_dofs().range[a];  // unknown yet: all
+  }
 
   /// Size the buffers for n particles and a region of `threads` threads.
   /// build() inside a region of more than one thread needs it done before
@@ -54,6 +59,7 @@ class StripSchedule {
       counts_.resize(T * S);
       cursors_.resize(T * S);
       calls_.resize(T * calls_stride);
+      stencil_bounds_.resize(T);
     }
     slab_begin_.reserve(T + 1);
   }
@@ -74,11 +80,18 @@ class StripSchedule {
     const IndexBlock mine = thread_block(n, t, T);
     std::size_t* count = &counts_[static_cast<std::size_t>(t) * S];
     std::fill(count, count + S, std::size_t{0});
+    StencilBounds bounds;  // a local: the stores to strip_of_ may not alias it
     for (std::size_t p = mine.begin; p < mine.end; ++p) {
-      const int s = std::min(weights[p].first[axis] / width_, n_strips_ - 1);
+      const auto& first = weights[p].first;
+      const int s = std::min(first[axis] / width_, n_strips_ - 1);
       strip_of_[p] = s;
       ++count[static_cast<std::size_t>(s)];
+      for (std::size_t a = 0; a < Dim; ++a) {
+        bounds.low[a] = std::min(bounds.low[a], first[a]);
+        bounds.high[a] = std::max(bounds.high[a], first[a]);
+      }
     }
+    stencil_bounds_[static_cast<std::size_t>(t)] = bounds;
     calls_[static_cast<std::size_t>(t) * calls_stride] = 0;
 #pragma omp barrier
     // Strip s, thread t starts after all of strips < s and thread < t's part of s.
@@ -95,6 +108,7 @@ class StripSchedule {
     if (t == 0) {
       offsets_[S] = start;
       split_among(T);
+      cover_stencils<Dim>(T);
       ordered_ = true;
       ++n_builds_;
     }
@@ -151,6 +165,42 @@ class StripSchedule {
     for (std::size_t k = mine.begin; k < mine.end; ++k) f(particle(k));
   }
 
+  /// The calling thread's share of the grid loops of a step (the DOF
+  /// updates after the build): the DOFs that the stencils of this build or
+  /// of the last one cover, in its dof_columns(). Outside that box every DOF
+  /// field is 0 and stays 0: nothing scattered there since the last clear,
+  /// and the updates zeroed it when it emptied.
+  template <int Dim>
+  DofBox<Dim> grid_box(const Grid<Dim>& grid) const {
+    return DofBox<Dim>::hull(box<Dim>(box_), box<Dim>(previous_box_)).with_columns(dof_columns(grid));
+  }
+
+  /// The calling thread's share of the clear before the next build: the
+  /// DOFs the stencils of the last build cover (all the scatters wrote), in
+  /// its dof_columns(). All of the grid before the first build.
+  template <int Dim>
+  DofBox<Dim> clear_box(const Grid<Dim>& grid) const {
+    return box<Dim>(box_).with_columns(dof_columns(grid));
+  }
+
+  /// The x-indices of the DOFs that the calling thread takes in the grid
+  /// loops (Grid::for_each_dof): those from the first cell of its slab to the
+  /// first cell of the next slab (the last thread: to the last DOF). Its
+  /// scatters wrote all of them but the edge columns shared with the
+  /// previous slab, so the grid loops find them in its own cache. (Split by
+  /// DOF index instead, one thread got the rows of all the water, written by
+  /// both.) A thread_block of the columns when not built by this team.
+  template <int Dim>
+  IndexBlock dof_columns(const Grid<Dim>& grid) const {
+    const int T = team_size(), t = thread_index();
+    const auto n_x = static_cast<std::size_t>(grid.n_dofs(axis));
+    if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) return thread_block(n_x, t, T);
+    const auto first_column = [&](int slab) {
+      return std::min(n_x, static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(slab)]) * static_cast<std::size_t>(width_));
+    };
+    return {t == 0 ? 0 : first_column(t), t + 1 == T ? n_x : first_column(t + 1)};
+  }
+
   /// The k-th particle in strip order (k itself when not ordered).
   std::size_t particle(std::size_t k) const { return ordered_ ? order_[k] : k; }
 
@@ -166,6 +216,35 @@ class StripSchedule {
   template <class F>
   void for_strip(int s, F& f) const {
     for (std::size_t k = offsets_[static_cast<std::size_t>(s)]; k < offsets_[static_cast<std::size_t>(s) + 1]; ++k) f(order_[k]);
+  }
+
+  // The smallest and largest first DOF of the stencils of a thread's block, per axis.
+  struct StencilBounds {
+    std::array<int, 3> low{INT_MAX, INT_MAX, INT_MAX};
+    std::array<int, 3> high{INT_MIN, INT_MIN, INT_MIN};
+  };
+
+  // The box the stencils of all blocks cover (empty without particles); the last one becomes previous_box_.
+  template <int Dim>
+  void cover_stencils(int T) {
+    previous_box_ = box_;
+    StencilBounds all;
+    for (int u = 0; u < T; ++u)
+      for (std::size_t a = 0; a < Dim; ++a) {
+        all.low[a] = std::min(all.low[a], stencil_bounds_[static_cast<std::size_t>(u)].low[a]);
+        all.high[a] = std::max(all.high[a], stencil_bounds_[static_cast<std::size_t>(u)].high[a]);
+      }
+    for (std::size_t a = 0; a < Dim; ++a)
+      box_[a] = all.low[a] > all.high[a] ? IndexBlock{0, 0}
+                                         : IndexBlock{static_cast<std::size_t>(all.low[a]),
+                                                      static_cast<std::size_t>(all.high[a] + order_q_ + 1)};
+  }
+
+  template <int Dim>
+  static DofBox<Dim> box(const std::array<IndexBlock, 3>& ranges) {
+    DofBox<Dim> b;
+    for (std::size_t a = 0; a < Dim; ++a) b.range[a] = ranges[a];
+    return b;
   }
 
   // Until strip s (if there is one) has been scattered in the call marked `mark`.
@@ -192,6 +271,7 @@ class StripSchedule {
 
   static constexpr int axis = 0;
   static constexpr std::size_t calls_stride = 8;  // one cache line per thread's counter
+  int order_q_;
   int width_;
   int n_strips_;
   std::vector<std::size_t> offsets_;
@@ -202,6 +282,9 @@ class StripSchedule {
   bool ordered_ = false;
   std::vector<int> slab_begin_;  // T+1 entries for the team that built it
   std::uint64_t n_builds_ = 0;
+  std::vector<StencilBounds> stencil_bounds_;  // [thread]
+  std::array<IndexBlock, 3> box_{};            // DOFs the stencils of the last build cover, per axis
+  std::array<IndexBlock, 3> previous_box_{};   // those of the build before
   mutable std::vector<std::uint64_t> calls_;                // [thread · calls_stride]: scatters since the last build
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: mark of the last scatter of the (even) strip
 };

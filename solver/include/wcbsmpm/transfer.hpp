@@ -107,12 +107,12 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
 /// Step 3–4: v_I = mv_I/m_I, a_I = (f_int_I + m_I b)/m_I (eqs. 8–9),
 /// v_I^{k+1} = v_I + a_I Δt (eq. 10), then the slip walls on a_I and
 /// v_I^{k+1}. DOFs lighter than mass_threshold (kg) are empty: zero velocity
-/// and acceleration.
+/// and acceleration. Each thread of a region updates the DOFs of its `box`
+/// (StripSchedule::grid_box), then the walls on them; one barrier.
 template <int Dim>
-void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
-  // Each thread its block of DOFs, then the walls on the block: one barrier.
-  const IndexBlock mine = thread_block(grid.n_dofs());
-  for (DofIndex I = mine.begin; I < mine.end; ++I) {
+void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
+                 const DofBox<Dim>& box) {
+  grid.for_each_dof(box, [&](DofIndex I) {
     const double m_I = grid.m_I(I);
     auto a_I = grid.a_I(I);
     auto v_I = grid.v_I(I);
@@ -123,10 +123,17 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
       a_I.setZero();
       v_I.setZero();
     }
-  }
-  walls.apply(grid.a_v_I, 0, mine);
-  walls.apply(grid.a_v_I, Grid<Dim>::padded, mine);
+  });
+  walls.apply(grid.a_v_I, 0, box);
+  walls.apply(grid.a_v_I, Grid<Dim>::padded, box);
 #pragma omp barrier
+}
+
+/// The same, each thread of a region a thread_block of the columns.
+template <int Dim>
+void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
+  const auto columns = thread_block(static_cast<std::size_t>(grid.n_dofs(0)));
+  update_grid(dt, mass_threshold, gravity, walls, grid, grid.all_dofs().with_columns(columns));
 }
 
 /// Steps 3–4 when f_I already holds the body force (eq. 8 summed over particles).
@@ -178,18 +185,18 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
   });
 }
 
-/// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on v̄_I.
+/// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on
+/// v̄_I; each thread the DOFs of its box, as in update_grid().
 template <int Dim>
-void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
-  const IndexBlock mine = thread_block(grid.n_dofs());  // as in update_grid
-  for (DofIndex I = mine.begin; I < mine.end; ++I) {
+void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid, const DofBox<Dim>& box) {
+  grid.for_each_dof(box, [&](DofIndex I) {
     const double m_I = grid.m_I(I);
     if (m_I > mass_threshold)
       grid.v_bar_padded_I[I] = grid.mv_bar_padded_I[I] / m_I;
     else
       grid.v_bar_padded_I[I].setZero();
-  }
-  walls.apply(grid.v_bar_padded_I, 0, mine);
+  });
+  walls.apply(grid.v_bar_padded_I, 0, box);
 #pragma omp barrier
 }
 
@@ -200,7 +207,7 @@ void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleW
                     const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
                     Grid<Dim>& grid) {
   schedule.for_each_particle([&](std::size_t p) { scatter_remapped_momentum(particles, weights[p], p, grid); });
-  remapped_velocity_on_grid(mass_threshold, walls, grid);
+  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule.grid_box(grid));
 }
 
 /// Steps 5 and 6 in one pass over the particles: each particle's update
@@ -217,7 +224,7 @@ void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>&
     grid_to_particle(grid, weights[p], dt, gate, t_new, particles, p);
     scatter_remapped_momentum(particles, weights[p], p, grid);
   });
-  remapped_velocity_on_grid(mass_threshold, walls, grid);
+  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule.grid_box(grid));
 }
 
 /// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).

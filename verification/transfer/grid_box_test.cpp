@@ -1,0 +1,93 @@
+// The stepper's grid loops visit only the DOFs that the particles' stencils cover now or covered at the last
+// build (StripSchedule::grid_box, clear_box). Moved across the grid, particles leave behind DOFs that the box no
+// longer holds: the grid must still be, bit for bit, what loops over all DOFs give on a fresh grid.
+#include "single_particle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace wcbsmpm::verification {
+namespace {
+
+template <class C>
+class GridBox : public ::testing::Test {};
+TYPED_TEST_SUITE(GridBox, TransferConfigs, ConfigName);
+
+// A block of 2^Dim particles, one at the centre of each cell from `first_cell` on along every axis, each with its
+// own velocity and stress (so that every DOF field of the block's stencils is non-zero).
+template <int Dim>
+Particles<Dim> block(const Grid<Dim>& grid, int first_cell) {
+  Particles<Dim> particles;
+  for (int corner = 0; corner < (1 << Dim); ++corner) {
+    Vec<Dim> x, v;
+    for (int a = 0; a < Dim; ++a) {
+      x[a] = (first_cell + ((corner >> a) & 1) + 0.5) * grid.spacing()[a];
+      v[a] = 0.1 * (corner + 1) * (a + 1);
+    }
+    particles.add(x, v, 0.5 + 0.1 * corner, 1000.0, 0.0);
+    Mat<Dim> sigma = -100.0 * (corner + 1) * Mat<Dim>::Identity();
+    sigma(0, 1) = sigma(1, 0) = 7.0 * corner;
+    particles.sigma_p.back() = sigma;
+  }
+  return particles;
+}
+
+template <int Dim, int Order>
+struct GridLoops {
+  Grid<Dim> grid{box_size<Dim>(), box_cells<Dim>(), Order};
+  TensorBasis<Dim, Order> basis{grid.knot_vectors()};
+  SlipWalls<Dim> walls{grid};
+  StripSchedule schedule{grid, Order};
+  static constexpr double dt = 1e-4, threshold = 1e-12;
+  const Vec<Dim> gravity = -9.81 * Vec<Dim>::Unit(1);
+
+  // Steps 1–4 and 6 on the particles, the grid loops on the schedule's boxes (as Stepper::run_kernels) or on all DOFs.
+  void transfer(const Particles<Dim>& particles, bool boxed) {
+    std::vector<ParticleWeights<Dim, Order>> weights(particles.n_particles());
+    compute_weights(basis, particles, weights);
+    if (boxed) {
+      grid.clear(schedule.clear_box(grid));
+      schedule.build(weights);
+      scatter_particles_to_grid(particles, weights, schedule, grid);
+      update_grid(dt, threshold, gravity, walls, grid, schedule.grid_box(grid));
+    } else {
+      schedule.build(weights);
+      particles_to_grid(particles, weights, schedule, grid);
+      update_grid(dt, threshold, gravity, walls, grid);
+    }
+    remap_velocity(particles, weights, schedule, threshold, walls, grid);  // on grid_box: all DOFs after a first build
+  }
+};
+
+std::size_t n_dofs_in(const auto& box) {
+  std::size_t n = 1;
+  for (const IndexBlock& r : box.range) n *= r.end - r.begin;
+  return n;
+}
+
+TYPED_TEST(GridBox, MovedParticlesLeaveTheGridAsLoopsOverAllDofsDo) {
+  constexpr int Dim = TypeParam::dim, Order = TypeParam::order;
+  GridLoops<Dim, Order> moved;
+  const Particles<Dim> high = block(moved.grid, 3), low = block(moved.grid, 0);
+  moved.transfer(high, true);
+  moved.transfer(low, true);  // the DOFs of the high block's stencils beyond the low one's are left behind
+  GridLoops<Dim, Order> fresh;
+  fresh.transfer(low, false);
+  long differing = 0;
+  for (DofIndex I = 0; I < fresh.grid.n_dofs(); ++I) {
+    differing += moved.grid.sums_I[I] != fresh.grid.sums_I[I];
+    differing += moved.grid.a_v_I[I] != fresh.grid.a_v_I[I];
+    differing += moved.grid.mv_bar_padded_I[I] != fresh.grid.mv_bar_padded_I[I];
+    differing += moved.grid.v_bar_padded_I[I] != fresh.grid.v_bar_padded_I[I];
+  }
+  EXPECT_EQ(differing, 0);
+  // The loops did skip DOFs: after a third transfer of the low block its box is the low block's stencils alone.
+  moved.transfer(low, true);
+  const std::size_t in_box = n_dofs_in(moved.schedule.grid_box(moved.grid));
+  EXPECT_EQ(in_box, static_cast<std::size_t>(std::pow(Order + 2, Dim)));
+  EXPECT_LT(in_box, moved.grid.n_dofs());
+}
+
+}  // namespace
+}  // namespace wcbsmpm::verification
