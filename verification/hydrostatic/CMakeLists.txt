@@ -7,10 +7,11 @@
 # times slower (q = 1, Δ = 0.04 m column: 1.5 s Release, 24.6 s sanitised), and the full label would take about
 # 28 min on 2 cores. That build runs every check of the label, with the same tolerances, on shorter runs: the
 # column to 0.1 s (8 acoustic periods 4h/c) instead of 0.5 s, Δ = 0.04 and 0.02 m (no 0.01 m), and the
-# settling start to 0.5 s instead of 2 s. The checks read the end time and the cells from the definitions below.
+# settling start to 0.25 s (20 acoustic periods) instead of 2 s. The checks read the end time and the cells from
+# the definitions below. (The settling run at q = 3 to 0.5 s took 193 s sanitised, the longest test of the step.)
 if(WCBSMPM_SANITIZER_SIZED)
   set(_column_end 0.1)
-  set(_settling_end 0.5)
+  set(_settling_end 0.25)
   set(_cells 004 002)
   set(_finest_cell 0.02)
 else()

@@ -7,7 +7,7 @@
 // (no spurious generation) and retained after 2 s (no settling), so the
 // pressure bound of the at-rest start does not apply (verification/README.md
 // gives the numbers). Runs: Δ = 0.04 m, q = 1, 2 (paper's placement) and q = 3
-// (the fixed configuration), to 2 s (0.5 s in the sanitizer build; CMakeLists.txt).
+// (the fixed configuration), to 2 s (0.25 s in the sanitizer build; CMakeLists.txt).
 #include "hydrostatic_tolerances.hpp"
 #include "run_outputs.hpp"
 

@@ -52,12 +52,12 @@ class StripSchedule {
   /// build() inside a region of more than one thread needs it done before
   /// the region (resizing there would race); outside one, build() does it.
   void prepare(std::size_t n, int threads) {
-    const auto T = static_cast<std::size_t>(threads), S = static_cast<std::size_t>(n_strips_);
+    const auto T = static_cast<std::size_t>(threads);
     strip_of_.resize(n);
     order_.resize(n);
-    if (counts_.size() < T * S) {
-      counts_.resize(T * S);
-      cursors_.resize(T * S);
+    if (counts_.size() < T * row_stride()) {
+      counts_.resize(T * row_stride());
+      cursors_.resize(T * row_stride());
       calls_.resize(T * calls_stride);
       stencil_bounds_.resize(T);
     }
@@ -76,9 +76,9 @@ class StripSchedule {
     const std::size_t n = weights.size(), S = static_cast<std::size_t>(n_strips_);
     const int T = team_size(), t = thread_index();
     if (T == 1) prepare(n, 1);
-    assert(order_.size() == n && counts_.size() >= static_cast<std::size_t>(T) * S);
+    assert(order_.size() == n && counts_.size() >= static_cast<std::size_t>(T) * row_stride());
     const IndexBlock mine = thread_block(n, t, T);
-    std::size_t* count = &counts_[static_cast<std::size_t>(t) * S];
+    std::size_t* count = &counts_[static_cast<std::size_t>(t) * row_stride()];
     std::fill(count, count + S, std::size_t{0});
     StencilBounds bounds;  // a local: the stores to strip_of_ may not alias it
     for (std::size_t p = mine.begin; p < mine.end; ++p) {
@@ -95,13 +95,13 @@ class StripSchedule {
     calls_[static_cast<std::size_t>(t) * calls_stride] = 0;
 #pragma omp barrier
     // Strip s, thread t starts after all of strips < s and thread < t's part of s.
-    std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * S];
+    std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * row_stride()];
     std::size_t start = 0;
     for (std::size_t s = 0; s < S; ++s) {
       if (t == 0) offsets_[s] = start;
       for (int u = 0; u < T; ++u) {
         if (u == t) cursor[s] = start;
-        start += counts_[static_cast<std::size_t>(u) * S + s];
+        start += counts_[static_cast<std::size_t>(u) * row_stride() + s];
       }
     }
     for (std::size_t p = mine.begin; p < mine.end; ++p) order_[cursor[static_cast<std::size_t>(strip_of_[p])]++] = p;
@@ -247,6 +247,11 @@ class StripSchedule {
     return b;
   }
 
+  // Entries from one thread's row of counts_ (or cursors_) to the next: a
+  // cache line more than the strips, so that two threads' counting loops
+  // never write one line.
+  std::size_t row_stride() const { return static_cast<std::size_t>(n_strips_) + 8; }
+
   // Until strip s (if there is one) has been scattered in the call marked `mark`.
   void wait_for(int s, std::uint64_t mark) const {
     if (s < 0 || s >= n_strips_) return;
@@ -275,8 +280,8 @@ class StripSchedule {
   int width_;
   int n_strips_;
   std::vector<std::size_t> offsets_;
-  std::vector<std::size_t> counts_;   // [thread][strip]: particles of the thread's block in the strip
-  std::vector<std::size_t> cursors_;  // [thread][strip]: where the thread puts its next particle of the strip
+  std::vector<std::size_t> counts_;   // [thread · row_stride() + strip]: particles of the thread's block in the strip
+  std::vector<std::size_t> cursors_;  // [thread · row_stride() + strip]: where the thread puts its next one of the strip
   std::vector<int> strip_of_;
   std::vector<std::size_t> order_;
   bool ordered_ = false;
