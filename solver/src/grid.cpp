@@ -39,7 +39,7 @@ template <int Dim>
 void Grid<Dim>::clear() {
   // Shared out over the calling region's threads: a serial clear is a tenth
   // of a 2-thread step at Δ = 0.01 m.
-  clear(all_dofs().with_columns(thread_block(static_cast<std::size_t>(n_dofs_[0]))));
+  clear(thread_band());
 #pragma omp barrier
 }
 

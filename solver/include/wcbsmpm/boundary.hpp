@@ -5,6 +5,7 @@
 #include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/types.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 

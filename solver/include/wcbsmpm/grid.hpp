@@ -92,6 +92,12 @@ class Grid {
     return box;
   }
 
+  /// The calling thread's band of all the DOFs: a thread_block of the
+  /// columns (x-indices), every row.
+  DofBox<Dim> thread_band() const {
+    return all_dofs().with_columns(thread_block(static_cast<std::size_t>(n_dofs_[0])));
+  }
+
   /// f(I) for every DOF of a box (for_each_dof_in_box).
   template <class F>
   void for_each_dof(const DofBox<Dim>& box, F&& f) const {

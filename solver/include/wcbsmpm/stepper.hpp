@@ -62,8 +62,8 @@ class Stepper {
     advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
     const double t_new = time_;
     const int threads = region_threads();
-    schedule_.prepare(particles_.n_particles(), threads);
     const std::size_t n = particles_.n_particles();
+    schedule_.prepare(n, threads);
     first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
     in_parallel_region([&] { run_kernels(dt, t_new); });
     report_first_bad_particle();

@@ -129,11 +129,10 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
 #pragma omp barrier
 }
 
-/// The same, each thread of a region a thread_block of the columns.
+/// The same on all DOFs, each thread of a region its Grid::thread_band.
 template <int Dim>
 void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid) {
-  const auto columns = thread_block(static_cast<std::size_t>(grid.n_dofs(0)));
-  update_grid(dt, mass_threshold, gravity, walls, grid, grid.all_dofs().with_columns(columns));
+  update_grid(dt, mass_threshold, gravity, walls, grid, grid.thread_band());
 }
 
 /// Steps 3–4 when f_I already holds the body force (eq. 8 summed over particles).
