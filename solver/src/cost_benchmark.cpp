@@ -21,6 +21,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 
 namespace wcbsmpm {
 namespace {
@@ -80,65 +81,89 @@ struct Measurement {
   double rss_peak_mib = 0.0;
 };
 
+/// Times one configuration on every count of `threads`: one state per count, each warmed up on its own
+/// count, then the timing windows in turn (window k on every count, then window k + 1). The counts
+/// compared are so timed seconds apart over the same stretch of the flow, under the same load and the
+/// same phase of a shared machine, not one whole run after the other. The memory columns are the
+/// process's, with every count's state in it.
 template <int Dim, int Order>
-Measurement measure(const CaseConfig& config, int threads, const StepPlan& plan) {
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int>& threads, const StepPlan& plan) {
 #ifdef __GLIBC__
   malloc_trim(0);  // hand back the heap a previous configuration freed, or it hides this one's memory
 #endif
   reset_peak_resident();
-  Measurement m;
-  m.rss_before_setup_mib = resident_mib();
+  const double rss_before_setup_mib = resident_mib();
+  const auto set_threads = [](int count) {
+#ifdef _OPENMP
+    omp_set_num_threads(count);
+#else
+    (void)count;
+#endif
+  };
   const auto fluid = make_fluid(config);
-  auto grid = make_grid<Dim>(config);
-  auto particles = make_particles<Dim>(config, grid, fluid.eos);
-  Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid,
-                              make_vector<Dim>(config.gravity_m_per_s2), make_gate(config),
-                              config.relative_mass_threshold);
-  CostRow& row = m.row;
-  row.dim = Dim;
-  row.order = Order;
-  row.cell_m = config.cell_size_m;
-  row.n_particles = stepper.particles().n_particles();
-  row.n_dofs = stepper.grid().n_dofs();
-  row.threads = threads;
-  row.paper_ms = paper_table_1_ms(Order, config.cell_size_m);
   const double dt = *config.time_step_s;
-  for (long long k = 0; k < plan.warm_up; ++k) stepper.step(dt);
-  row.rss_start_mib = resident_mib();
+  std::vector<std::unique_ptr<Stepper<Dim, Order>>> steppers;
+  for (const int count : threads) {
+    auto grid = make_grid<Dim>(config);
+    auto particles = make_particles<Dim>(config, grid, fluid.eos);
+    steppers.push_back(std::make_unique<Stepper<Dim, Order>>(
+        std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
+        make_gate(config), config.relative_mass_threshold));
+    set_threads(count);
+    for (long long k = 0; k < plan.warm_up; ++k) steppers.back()->step(dt);
+  }
+  const double rss_start_mib = resident_mib();
   using clock = std::chrono::steady_clock;
-  std::vector<double> window_ms;
-  const auto start = clock::now();
+  std::vector<std::vector<double>> window_ms(threads.size());
+  std::vector<double> total_ms(threads.size(), 0.0);
   for (long long done = 0; done < plan.timed;) {
     const long long w = std::min(plan.window, plan.timed - done);
-    const auto t0 = clock::now();
-    for (long long k = 0; k < w; ++k) stepper.step(dt);
-    window_ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count() /
-                        static_cast<double>(w));
+    for (std::size_t i = 0; i < threads.size(); ++i) {
+      set_threads(threads[i]);
+      Stepper<Dim, Order>& stepper = *steppers[i];
+      const auto t0 = clock::now();
+      for (long long k = 0; k < w; ++k) stepper.step(dt);
+      const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      window_ms[i].push_back(ms / static_cast<double>(w));
+      total_ms[i] += ms;
+      if (stepper.failure().failed)
+        throw std::runtime_error(fmt::format("bench: the run failed: {}", stepper.failure().what));
+    }
     done += w;
-    if (stepper.failure().failed)
-      throw std::runtime_error(fmt::format("bench: the run failed: {}", stepper.failure().what));
   }
-  const double total_ms = std::chrono::duration<double, std::milli>(clock::now() - start).count();
-  row.rss_end_mib = resident_mib();
-  m.rss_peak_mib = peak_resident_mib();
-  row.steps = plan.timed;
-  row.ms_per_step_mean = total_ms / static_cast<double>(row.steps);
-  row.ms_per_step_first_window = window_ms.front();
-  row.ms_per_step_last_window = window_ms.back();
-  std::vector<double> sorted = window_ms;
-  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), middle, sorted.end());
-  row.ms_per_step = *middle;
-  row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
-  row.state_checksum = state_checksum(stepper.particles());
-  return m;
+  const double rss_end_mib = resident_mib(), rss_peak_mib = peak_resident_mib();
+  std::vector<Measurement> measurements(threads.size());
+  for (std::size_t i = 0; i < threads.size(); ++i) {
+    Measurement& m = measurements[i];
+    m.rss_before_setup_mib = rss_before_setup_mib;
+    m.rss_peak_mib = rss_peak_mib;
+    CostRow& row = m.row;
+    row.dim = Dim;
+    row.order = Order;
+    row.cell_m = config.cell_size_m;
+    row.n_particles = steppers[i]->particles().n_particles();
+    row.n_dofs = steppers[i]->grid().n_dofs();
+    row.threads = threads[i];
+    row.paper_ms = paper_table_1_ms(Order, config.cell_size_m);
+    row.rss_start_mib = rss_start_mib;
+    row.rss_end_mib = rss_end_mib;
+    row.steps = plan.timed;
+    row.ms_per_step_mean = total_ms[i] / static_cast<double>(row.steps);
+    row.ms_per_step_first_window = window_ms[i].front();
+    row.ms_per_step_last_window = window_ms[i].back();
+    std::vector<double> sorted = window_ms[i];
+    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+    std::nth_element(sorted.begin(), middle, sorted.end());
+    row.ms_per_step = *middle;
+    row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
+    row.state_checksum = state_checksum(steppers[i]->particles());
+  }
+  return measurements;
 }
 
 template <int Dim>
-Measurement measure_order(const CaseConfig& config, int threads, const StepPlan& plan) {
+std::vector<Measurement> measure_order(const CaseConfig& config, const std::vector<int>& threads,
+                                       const StepPlan& plan) {
   switch (config.order) {
     case 1: return measure<Dim, 1>(config, threads, plan);
     case 2: return measure<Dim, 2>(config, threads, plan);
@@ -148,7 +173,8 @@ Measurement measure_order(const CaseConfig& config, int threads, const StepPlan&
   }
 }
 
-Measurement measure_case(const CaseConfig& config, int threads, const StepPlan& plan) {
+std::vector<Measurement> measure_case(const CaseConfig& config, const std::vector<int>& threads,
+                                      const StepPlan& plan) {
   return config.dim == 2 ? measure_order<2>(config, threads, plan) : measure_order<3>(config, threads, plan);
 }
 
@@ -212,12 +238,12 @@ std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
         plan.warm_up = std::min<long long>(50, n_steps / 10);
         plan.timed = std::max<long long>(1, n_steps - plan.warm_up);
         plan.window = options.window_steps;
-        // Thread counts innermost: the rows to compare are timed back to back, under the same load.
-        for (const int threads : options.threads) {
-          progress(fmt::format("bench: {}D q = {} Δ = {} m, {} s of flow on {} thread(s)", dim, order, cell,
-                               options.end_time_s, threads));
-          rows.push_back(measure_case(config, threads, plan).row);
-        }
+        // Thread counts innermost, their windows in turn: the rows to compare are timed over the same
+        // seconds of the machine.
+        progress(fmt::format("bench: {}D q = {} Δ = {} m, {} s of flow on {} thread(s){}", dim, order, cell,
+                             options.end_time_s, fmt::join(options.threads, ", "),
+                             options.threads.size() > 1 ? ", windows in turn" : ""));
+        for (const Measurement& m : measure_case(config, options.threads, plan)) rows.push_back(m.row);
       }
   return rows;
 }
@@ -343,7 +369,7 @@ std::vector<ScalingRow> run_scaling_benchmark(const CostBenchmarkOptions& option
       for (const int threads : options.threads) {
         progress(fmt::format("bench --scaling: {} particles (box ×{:.3g}), q = {}, {} steps on {} thread(s)",
                              fmt::format("{:.0f}", target), scale, order, plan.timed, threads));
-        const Measurement m = measure_case(config, threads, plan);
+        const Measurement m = measure_case(config, {threads}, plan).front();  // alone: its own memory
         ScalingRow r;
         r.scale = scale;
         r.order = order;

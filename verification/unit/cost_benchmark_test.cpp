@@ -1,5 +1,6 @@
 // `wcbsmpm bench`'s set-up, not its timings (performance is never asserted in tests): the scaled case of
-// the scaling study and the layout of bench.csv and of the printed table.
+// the scaling study, the states of the thread counts timed in turn, and the layout of bench.csv and of the
+// printed table.
 #include "wcbsmpm/cost_benchmark.hpp"
 #include "wcbsmpm/setup.hpp"
 
@@ -149,6 +150,36 @@ TEST(BenchTable, ShowsTheSpeedUpOverOneThreadOnlyWithSeveralThreadCounts) {
   EXPECT_NE(table.find("1.60x"), std::string::npos) << table;
   EXPECT_NE(table.find("bit-identical"), std::string::npos) << table;
   EXPECT_NE(table.find("DIFFERENT"), std::string::npos) << table;
+}
+
+/// Table 1 times the thread counts of a configuration in turn, window by window, each on its own
+/// state. Run for 60 steps in windows of 7 (9 windows, the last short): every count must have taken
+/// every step, and the states must end bit for bit equal, and equal to the state of a 1-thread run
+/// alone. A window that stepped one state twice, or skipped one, fails it.
+TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameSteps) {
+  wcbsmpm::CostBenchmarkOptions o;
+  o.case_2d = case_2d;
+  o.case_3d = std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300_3d.toml";
+  o.dims = {2};
+  o.orders = {2};
+  o.cells_m = {0.04};
+  o.threads = {1, 2, 3};
+  o.window_steps = 7;
+  const CaseConfig config = wcbsmpm::load_case(case_2d, {"domain.cell=0.04"});
+  o.end_time_s = 66 * *config.time_step_s;  // 66 steps: a warm-up of 6, then 60 timed
+  const auto rows = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(rows[i].threads);
+    EXPECT_EQ(rows[i].threads, o.threads[i]);
+    EXPECT_EQ(rows[i].steps, 60);
+    EXPECT_EQ(rows[i].n_particles, rows[0].n_particles);
+    EXPECT_EQ(rows[i].state_checksum, rows[0].state_checksum);
+    EXPECT_GT(rows[i].ms_per_step, 0.0);
+  }
+  // One configuration alone on one thread ends in the same state as its interleaved run.
+  o.threads = {1};
+  EXPECT_EQ(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).front().state_checksum, rows[0].state_checksum);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ struct CostBenchmarkOptions {
   std::vector<int> orders{1, 2, 3};
   std::vector<double> cells_m{0.04, 0.02, 0.01};
   double end_time_s = 0.2;                   ///< simulated time per configuration (s)
-  std::vector<int> threads{1};               ///< every configuration is timed once per count, in this order
+  std::vector<int> threads{1};               ///< every configuration is timed once per count, windows in turn
   int window_steps = 500;                    ///< steps per timing window
   /// Scaling study: target particle counts (2D box scaled at Δ = 0.02 m), timed steps per level.
   std::vector<double> scaling_particles{1e3, 1e4, 1e5, 1e6};
@@ -39,8 +39,8 @@ struct CostRow {
   double ms_per_step_first_window = 0.0;
   double ms_per_step_last_window = 0.0;
   double ns_per_particle_step = 0.0;
-  double rss_start_mib = 0.0;     ///< resident memory after set-up
-  double rss_end_mib = 0.0;       ///< resident memory at the end of the run
+  double rss_start_mib = 0.0;     ///< resident memory after set-up (the process's: every thread count's state)
+  double rss_end_mib = 0.0;       ///< resident memory at the end of the run (likewise)
   double paper_ms = 0.0;          ///< the paper's Table 1 (3D, serial Fortran), 0 if not tabulated
   /// FNV-1a of the final particle positions, velocities and densities: equal on every thread count
   /// when the results are bit-identical.
@@ -81,8 +81,8 @@ std::string load_average();
 /// cell size is not in the table.
 double paper_table_1_ms(int order, double cell_m);
 
-/// Run every configuration of Table 1 (dims × cells × orders × threads, threads innermost);
-/// progress(message) is called before each.
+/// Run every configuration of Table 1 (dims × cells × orders × threads, threads innermost: one state
+/// per thread count, their timing windows in turn); progress(message) is called before each configuration.
 std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
                                         const std::function<void(const std::string&)>& progress);
 
