@@ -93,8 +93,11 @@ int main(int argc, char** argv) {
       "  ns_per_particle_step,rss_start_mib,rss_end_mib (the process's, with every thread count's\n"
       "  state),paper_ms (Table 1: 3D, serial Fortran),speedup (paper_ms / ms_per_step),state_checksum\n"
       "  (FNV-1a of the final particle state: the same on every thread count when the results are\n"
-      "  bit-identical). Prints the table; with several --threads also each row's speed-up over the\n"
-      "  1-thread row (ratio of the medians) and whether its result is bit-identical to it.\n"
+      "  bit-identical),status (ok or failed),failed_at_s,failure (the step check that failed). A run\n"
+      "  that fails stops there and keeps its row, timed over the windows before the failure; the\n"
+      "  other configurations still run, and the command exits with 2 after writing them all. Prints\n"
+      "  the table; with several --threads also each row's speed-up over the 1-thread row (ratio of\n"
+      "  the medians) and whether its result is bit-identical to it.\n"
       "* Scaling (--scaling): the 2D case at cell 0.02 m with the box, the water block and the gate x\n"
       "  scaled by k = sqrt(N / 1800) (1800: the particles of the unscaled case; cell, particles per cell\n"
       "  and dt kept, gauges dropped), for each N of --scaling-particles, each order and each thread\n"
@@ -186,12 +189,21 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(out);
         wcbsmpm::write_file_atomically(out / csv_name, csv(rows, conditions));
         std::fputs(text(rows).c_str(), stdout);
+        return rows;
       };
+      int failed = 0;
       if (!bench_scaling || bench_table1)
-        run_study("bench.csv", wcbsmpm::run_cost_benchmark, wcbsmpm::cost_table_csv, wcbsmpm::cost_table_text);
+        for (const auto& r : run_study("bench.csv", wcbsmpm::run_cost_benchmark, wcbsmpm::cost_table_csv,
+                                       wcbsmpm::cost_table_text))
+          if (!r.failure.empty()) {
+            ++failed;
+            std::fprintf(stderr, "error: bench: %dD q = %d Δ = %g m on %d thread(s) failed at t = %g s: %s\n", r.dim,
+                         r.order, r.cell_m, r.threads, r.failed_at_s, r.failure.c_str());
+          }
       if (bench_scaling)
         run_study("scaling.csv", wcbsmpm::run_scaling_benchmark, wcbsmpm::scaling_table_csv, wcbsmpm::scaling_table_text);
-      return 0;
+      // The other rows are written and printed; a failed configuration still fails the command.
+      return failed > 0 ? exit_run_failed : 0;
     } catch (const wcbsmpm::CaseError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return exit_bad_input;

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -110,28 +111,36 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
         std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
         make_gate(config), config.relative_mass_threshold));
     set_threads(count);
-    for (long long k = 0; k < plan.warm_up; ++k) steppers.back()->step(dt);
+    for (long long k = 0; k < plan.warm_up && !steppers.back()->failure().failed; ++k) steppers.back()->step(dt);
   }
   const double rss_start_mib = resident_mib();
   using clock = std::chrono::steady_clock;
   std::vector<std::vector<double>> window_ms(threads.size());
   std::vector<double> total_ms(threads.size(), 0.0);
-  for (long long done = 0; done < plan.timed;) {
+  std::vector<long long> timed_steps(threads.size(), 0);
+  // A failed step ends the configuration: the states are bit-identical, so every count fails there. The
+  // window that failed is not timed.
+  const auto failed = [&] {
+    return std::any_of(steppers.begin(), steppers.end(), [](const auto& s) { return s->failure().failed; });
+  };
+  for (long long done = 0; done < plan.timed && !failed();) {
     const long long w = std::min(plan.window, plan.timed - done);
-    for (std::size_t i = 0; i < threads.size(); ++i) {
+    for (std::size_t i = 0; i < threads.size() && !failed(); ++i) {
       set_threads(threads[i]);
       Stepper<Dim, Order>& stepper = *steppers[i];
       const auto t0 = clock::now();
-      for (long long k = 0; k < w; ++k) stepper.step(dt);
+      for (long long k = 0; k < w && !stepper.failure().failed; ++k) stepper.step(dt);
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      if (stepper.failure().failed) break;
       window_ms[i].push_back(ms / static_cast<double>(w));
       total_ms[i] += ms;
-      if (stepper.failure().failed)
-        throw std::runtime_error(fmt::format("bench: the run failed: {}", stepper.failure().what));
+      timed_steps[i] += w;
     }
     done += w;
   }
   const double rss_end_mib = resident_mib(), rss_peak_mib = peak_resident_mib();
+  const auto first_failed =
+      std::find_if(steppers.begin(), steppers.end(), [](const auto& s) { return s->failure().failed; });
   std::vector<Measurement> measurements(threads.size());
   for (std::size_t i = 0; i < threads.size(); ++i) {
     Measurement& m = measurements[i];
@@ -147,14 +156,22 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     row.paper_ms = paper_table_1_ms(Order, config.cell_size_m);
     row.rss_start_mib = rss_start_mib;
     row.rss_end_mib = rss_end_mib;
-    row.steps = plan.timed;
-    row.ms_per_step_mean = total_ms[i] / static_cast<double>(row.steps);
-    row.ms_per_step_first_window = window_ms[i].front();
-    row.ms_per_step_last_window = window_ms[i].back();
-    std::vector<double> sorted = window_ms[i];
-    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-    std::nth_element(sorted.begin(), middle, sorted.end());
-    row.ms_per_step = *middle;
+    row.steps = timed_steps[i];
+    if (first_failed != steppers.end()) {  // every count's row: their states are the same
+      row.failure = (*first_failed)->failure().what;
+      row.failed_at_s = (*first_failed)->time();
+    }
+    const double no_window = std::numeric_limits<double>::quiet_NaN();  // failed in the warm-up or first window
+    row.ms_per_step_mean = row.steps > 0 ? total_ms[i] / static_cast<double>(row.steps) : no_window;
+    row.ms_per_step_first_window = window_ms[i].empty() ? no_window : window_ms[i].front();
+    row.ms_per_step_last_window = window_ms[i].empty() ? no_window : window_ms[i].back();
+    row.ms_per_step = no_window;
+    if (!window_ms[i].empty()) {
+      std::vector<double> sorted = window_ms[i];
+      const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+      std::nth_element(sorted.begin(), middle, sorted.end());
+      row.ms_per_step = *middle;
+    }
     row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
     row.state_checksum = state_checksum(steppers[i]->particles());
   }
@@ -258,14 +275,19 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
       "speedup = paper_ms / ms_per_step\n"
       "# state_checksum: FNV-1a of the final particle positions, velocities and densities (equal on every "
       "thread count when the results are bit-identical)\n"
+      "# status: ok, or failed (the run stopped at the step that failed, at simulated time failed_at_s, for "
+      "the reason in failure; the timings are those of the windows before it)\n"
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
-      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum\n";
+      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,status,"
+      "failed_at_s,failure\n";
   for (const auto& r : rows)
     text += fmt::format(
-        "{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g},{:016x}\n", r.dim,
+        "{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g},{:016x},{},{},{}\n", r.dim,
         r.order, r.cell_m, r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ms_per_step_mean,
         r.ms_per_step_first_window, r.ms_per_step_last_window, r.ns_per_particle_step, r.rss_start_mib,
-        r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum);
+        r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum,
+        r.failure.empty() ? "ok" : "failed", r.failure.empty() ? "" : fmt::format("{:.6g}", r.failed_at_s),
+        r.failure);
   return text;
 }
 
@@ -278,10 +300,15 @@ std::string cost_table_text(const std::vector<CostRow>& rows) {
   if (several_thread_counts) table += fmt::format(" {:>20} {:>14}", "speed-up vs 1 thread", "same as 1 thr.");
   table += "\n";
   for (const auto& r : rows) {
-    table += fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10.4f} {:>10} {:>8}", r.dim, r.order, r.cell_m,
-                         r.n_particles, r.threads, r.ms_per_step,
+    const bool timed = !std::isnan(r.ms_per_step);  // a run that failed before its first window is not
+    table += fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10} {:>10} {:>8}", r.dim, r.order, r.cell_m,
+                         r.n_particles, r.threads, timed ? fmt::format("{:.4f}", r.ms_per_step) : "-",
                          r.paper_ms > 0 ? fmt::format("{:.3f}", r.paper_ms) : "-",
-                         r.paper_ms > 0 ? fmt::format("{:.1f}x", r.paper_ms / r.ms_per_step) : "-");
+                         r.paper_ms > 0 && timed ? fmt::format("{:.1f}x", r.paper_ms / r.ms_per_step) : "-");
+    if (!r.failure.empty()) {
+      table += fmt::format("  FAILED at t = {:.6g} s: {} ({} steps timed)\n", r.failed_at_s, r.failure, r.steps);
+      continue;
+    }
     if (several_thread_counts) {
       const auto serial = std::find_if(rows.begin(), rows.end(), [&r](const CostRow& s) {
         return s.threads == 1 && s.dim == r.dim && s.order == r.order &&
@@ -370,6 +397,9 @@ std::vector<ScalingRow> run_scaling_benchmark(const CostBenchmarkOptions& option
         progress(fmt::format("bench --scaling: {} particles (box ×{:.3g}), q = {}, {} steps on {} thread(s)",
                              fmt::format("{:.0f}", target), scale, order, plan.timed, threads));
         const Measurement m = measure_case(config, {threads}, plan).front();  // alone: its own memory
+        if (!m.row.failure.empty())
+          throw std::runtime_error(fmt::format("bench --scaling: the run of {} particles, q = {} failed at t = {:.6g} s: {}",
+                                               m.row.n_particles, order, m.row.failed_at_s, m.row.failure));
         ScalingRow r;
         r.scale = scale;
         r.order = order;

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -137,7 +141,8 @@ TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
       wcbsmpm::cost_table_csv({row(1, 4.0, 7), row(2, 2.0, 7)}, {"abc", "2 cores", "", ""});
   const std::string columns =
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
-      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup";
+      "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,status,"
+      "failed_at_s,failure";
   EXPECT_NE(csv.find("\n" + columns), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,1,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
@@ -180,6 +185,60 @@ TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameStep
   // One configuration alone on one thread ends in the same state as its interleaved run.
   o.threads = {1};
   EXPECT_EQ(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).front().state_checksum, rows[0].state_checksum);
+}
+
+/// A configuration whose run fails keeps its row, marked, and the study goes on: the dam break at
+/// Δ = 0.04 m with Δt = 2e-3 s, 5 times the CFL limit (forced), fails within its first steps, at
+/// q = 1 and then at q = 2: the study must return the rows of both, each stopped before its end. A
+/// bench that threw at the first failure (as it did: a 30-minute study lost all its rows to its last
+/// one), or that kept stepping a failed state, fails it. At the case's own Δt every row is ok.
+TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
+  std::ifstream in(case_2d);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string toml = text.str(), dt_line = "dt = 1.0e-5";
+  ASSERT_NE(toml.find(dt_line), std::string::npos);
+  const auto dir = std::filesystem::temp_directory_path() / "wcbsmpm_bench_failure_test";
+  std::filesystem::create_directories(dir);
+  const auto write_case = [&](const std::string& name, const std::string& dt) {
+    std::string t = toml;
+    t.replace(t.find(dt_line), dt_line.size(), dt);
+    std::ofstream(dir / name) << t;
+    return (dir / name).string();
+  };
+  wcbsmpm::CostBenchmarkOptions o;
+  o.case_2d = write_case("unstable.toml", "dt = 2.0e-3\nforce = true");
+  o.dims = {2};
+  o.orders = {1, 2};
+  o.cells_m = {0.04};
+  o.threads = {1, 2};
+  o.window_steps = 5;
+  o.end_time_s = 1.0;  // 500 steps at 2e-3 s, 450 after the warm-up of 50: far past the blow-up
+  const auto failed = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(failed.size(), 4u);
+  const std::string csv = wcbsmpm::cost_table_csv(failed, {"abc", "2 cores", "", ""});
+  for (const auto& r : failed) {
+    SCOPED_TRACE(testing::Message() << "q = " << r.order << ", " << r.threads << " threads");
+    EXPECT_FALSE(r.failure.empty());
+    EXPECT_GT(r.failed_at_s, 0.0);
+    EXPECT_LT(r.failed_at_s, o.end_time_s);
+    EXPECT_LT(r.steps, 450);
+    EXPECT_NE(csv.find(",failed," + std::to_string(r.failed_at_s).substr(0, 4)), std::string::npos) << csv;
+    EXPECT_NE(csv.find("," + r.failure + "\n"), std::string::npos) << csv;
+  }
+  EXPECT_NE(wcbsmpm::cost_table_text(failed).find("FAILED at t = "), std::string::npos);
+
+  o.case_2d = write_case("stable.toml", dt_line);
+  o.orders = {1};
+  o.end_time_s = 60e-5;  // 60 steps: 6 of warm-up, 54 timed
+  const auto ok = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(ok.size(), 2u);
+  for (const auto& r : ok) {
+    EXPECT_TRUE(r.failure.empty()) << r.failure;
+    EXPECT_EQ(r.steps, 54);
+  }
+  EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", ""}).find(",ok,,\n"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

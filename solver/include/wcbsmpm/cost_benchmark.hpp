@@ -45,6 +45,10 @@ struct CostRow {
   /// FNV-1a of the final particle positions, velocities and densities: equal on every thread count
   /// when the results are bit-identical.
   std::uint64_t state_checksum = 0;
+  /// Empty when every step ran. Otherwise the stepper's failure ("particle left the box", ...): the
+  /// run stopped at the step that failed, and the timings are those of the windows before it.
+  std::string failure;
+  double failed_at_s = 0.0;       ///< simulated time of the step that failed (when failure is set)
 };
 
 /// One level of the scaling study.
@@ -83,10 +87,12 @@ double paper_table_1_ms(int order, double cell_m);
 
 /// Run every configuration of Table 1 (dims × cells × orders × threads, threads innermost: one state
 /// per thread count, their timing windows in turn); progress(message) is called before each configuration.
+/// A configuration whose run fails keeps its row (CostRow::failure) and the study goes on.
 std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
                                         const std::function<void(const std::string&)>& progress);
 
-/// bench.csv: a '#' header block, then dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,...
+/// bench.csv: a '#' header block, then dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,...,
+/// state_checksum,status ("ok" or "failed"),failed_at_s,failure (both empty when ok).
 std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
