@@ -150,7 +150,17 @@ else
   rm -f "$out/bench/bench.csv" "$out/bench/stamp"
   load_before=$(cut -d' ' -f1-3 /proc/loadavg)
   if [ $quick = 1 ]; then bench_args=(--end 0.02 --cells 0.04); else bench_args=(--end 0.2); fi
-  "$bin" bench --out "$out/bench" --threads 1 "${bench_args[@]}" >/dev/null 2> "$out/bench/stderr.txt"
+  # Exit status 2: bench.csv is written and some configuration's run failed; the report shows that row
+  # as failed and the cost claims do not judge it, so the report goes on.
+  bench_status=0
+  "$bin" bench --out "$out/bench" --threads 1 "${bench_args[@]}" >/dev/null 2> "$out/bench/stderr.txt" || bench_status=$?
+  if [ $bench_status = 2 ] && [ -f "$out/bench/bench.csv" ]; then
+    log "bench: a configuration's run failed (the report shows it): $(grep -m1 '^error' "$out/bench/stderr.txt" || true)"
+  elif [ $bench_status != 0 ]; then
+    cat "$out/bench/stderr.txt" >&2
+    echo "error: wcbsmpm bench exited with status $bench_status" >&2
+    exit 1
+  fi
   cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//' || echo unknown)
   echo "$(nproc) cores ($cpu); load average before ${load_before}, after $(cut -d' ' -f1-3 /proc/loadavg) (other processes on the machine slow the timings); wcbsmpm bench ${bench_args[*]}" \
     > "$out/bench/conditions.txt"

@@ -33,15 +33,31 @@ void finish(json& claim) {
   claim["summary"] = summary;
 }
 
-/// Rows grouped by (dim, cell key) then order, serial rows only.
+/// Rows grouped by (dim, cell key) then order, judged rows only.
 using Grid = std::map<std::pair<int, long long>, std::map<int, const BenchRow*>>;
 long long cell_key(double cell_m) { return std::llround(cell_m * 1e9); }
+
+/// A row the claims are judged on: serial, and its run did not fail (a failed row is timed over the
+/// steps before the failure only, a different part of the run from the other rows').
+bool judged(const BenchRow& r) { return r.threads == tol::judged_threads && r.ok(); }
 
 Grid group(const std::vector<BenchRow>& rows) {
   Grid g;
   for (const auto& r : rows)
-    if (r.threads == tol::judged_threads) g[{r.dim, cell_key(r.cell_m)}][r.order] = &r;
+    if (judged(r)) g[{r.dim, cell_key(r.cell_m)}][r.order] = &r;
   return g;
+}
+
+/// "; not judged: q3 Δ = 0.01 m failed at t = 1.11 s (particle left the box)" for the serial rows of
+/// dim (and of cell_m, unless NaN) whose run failed; "" if none.
+std::string failed_rows_note(const std::vector<BenchRow>& rows, int dim, double cell_m) {
+  std::string note;
+  for (const auto& r : rows)
+    if (r.threads == tol::judged_threads && !r.ok() && r.dim == dim &&
+        (std::isnan(cell_m) || cell_key(r.cell_m) == cell_key(cell_m)))
+      note += fmt::format("{}q{} Δ = {:g} m failed at t = {:.4g} s ({})", note.empty() ? "" : ", ", r.order, r.cell_m,
+                          r.failed_at_s, r.failure);
+  return note.empty() ? note : "; not judged: " + note;
 }
 
 /// Least-squares slope of log y against log x.
@@ -67,6 +83,7 @@ std::map<int, double> thread_speedups(const std::vector<BenchRow>& rows, int dim
   std::map<int, const BenchRow*> serial, parallel;
   for (const auto& r : rows) {
     if (r.dim != dim || cell_key(r.cell_m) != cell_key(cell_m)) continue;
+    if (!r.ok()) continue;
     if (r.threads == 1) serial[r.order] = &r;
     if (r.threads == threads) parallel[r.order] = &r;
   }
@@ -87,7 +104,7 @@ json claim_c5(const std::vector<BenchRow>& rows) {
              fmt::format("From bench.csv (wcbsmpm bench, serial, median ms per step): at each Δ, every ratio "
                          "ms(q+1)/ms(q) for q = 1→2 and 2→3 lies in [{:.2f}, {:.2f}] — the span of the paper's own "
                          "Table 1 ratios (1.27–1.72). Judged on the 3D one-cell-thick rows (the paper's set-up), 2D "
-                         "reported. Judged by wcbsmpm-report (wcbsmpm-validate has no cost input).",
+                         "reported; a row whose run failed is named, not judged. Judged by wcbsmpm-report (wcbsmpm-validate has no cost input).",
                          tol::order_ratio_low, tol::order_ratio_high)},
             {"source", "wcbsmpm-report from bench/bench.csv"},
             {"checks", json::array()}};
@@ -109,7 +126,8 @@ json claim_c5(const std::vector<BenchRow>& rows) {
                             std::isnan(pr) ? "" : fmt::format(" (paper ×{:.2f})", pr));
     }
     k["verdict"] = ratios.empty() ? "INCONCLUSIVE" : verdict_name(ok ? 1 : -1);
-    k["detail"] = ratios.empty() ? "fewer than two consecutive orders measured" : detail;
+    k["detail"] = (ratios.empty() ? "fewer than two consecutive orders measured" : detail) +
+                  failed_rows_note(rows, dim, cell);
     json paper_json = json::array();
     for (const double pr : paper_ratios) paper_json.push_back(std::isnan(pr) ? json(nullptr) : json(pr));
     k["numbers"] = {{"ratios_q_to_q_plus_1", ratios}, {"paper_ratios", paper_json},
@@ -144,13 +162,14 @@ json claim_c6(const std::vector<BenchRow>& rows, double length_m, double height_
              fmt::format("From bench.csv: per order, the least-squares slope p of log(ms/step) against log(cells) "
                          "over the measured Δ (cells = round(L/Δ)·round(H/Δ)) satisfies |p − 1| ≤ {:.2f}, and the "
                          "slopes of the orders differ by at most {:.2f} (the paper's own Table 1: p = 0.97–1.04). "
-                         "Fewer than two Δ: INCONCLUSIVE. Judged on the serial 3D rows, 2D reported.",
+                         "Fewer than two Δ: INCONCLUSIVE. Judged on the serial 3D rows, 2D reported; a row whose run "
+                         "failed is named, not judged.",
                          tol::cell_slope_band, tol::cell_slope_spread)},
             {"source", "wcbsmpm-report from bench/bench.csv"},
             {"checks", json::array()}};
   std::map<int, std::map<int, std::vector<const BenchRow*>>> by_dim_order;
   for (const auto& r : rows)
-    if (r.threads == tol::judged_threads) by_dim_order[r.dim][r.order].push_back(&r);
+    if (judged(r)) by_dim_order[r.dim][r.order].push_back(&r);
   for (const auto& [dim, orders] : by_dim_order) {
     std::vector<double> slopes;
     bool linear = true, enough = true;
@@ -189,6 +208,7 @@ json claim_c6(const std::vector<BenchRow>& rows, double length_m, double height_
                                 tol::cell_slope_spread, linear ? "all" : "not all", tol::cell_slope_band);
       numbers["spread"] = spread;
     }
+    k["detail"] = k["detail"].get<std::string>() + failed_rows_note(rows, dim, NAN);
     k["numbers"] = numbers;
     c["checks"].push_back(std::move(k));
   }

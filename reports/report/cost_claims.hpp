@@ -34,7 +34,7 @@ inline constexpr int reported_speedup_threads = 2;
 inline constexpr double reported_speedup_cell_m = 0.01;
 
 /// Per order, ms(1 thread) / ms(threads) of the rows at (dim, cell_m) (median ms per step); only the
-/// orders with both rows.
+/// orders with both rows, from runs that did not fail.
 std::map<int, double> thread_speedups(const std::vector<BenchRow>& rows, int dim, double cell_m, int threads);
 
 /// Number of background cells of the bench's dam break at cell size cell_m in the tank
@@ -42,6 +42,7 @@ std::map<int, double> thread_speedups(const std::vector<BenchRow>& rows, int dim
 double bench_cells(double cell_m, double length_m, double height_m);
 
 /// C5 in the claims.json format of wcbsmpm-validate (id, statement, criterion, verdict, summary, checks).
+/// Rows whose run failed (BenchRow::failure) are not judged; each check's detail names them.
 nlohmann::json claim_c5(const std::vector<BenchRow>& rows);
 
 /// C6 in the same format; tank size for the cell count.

@@ -61,10 +61,11 @@ std::string render_markdown(const json& d) {
   if (d["cost"]["rows"].empty()) {
     s += "Not measured.\n";
   } else {
-    s += "| dim | Δ (m) | q | threads | ms/step | paper ms/step | paper ÷ this |\n|---|---|---|---|---|---|---|\n";
+    s += "| dim | Δ (m) | q | threads | ms/step | paper ms/step | paper ÷ this | run |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : d["cost"]["rows"])
-      s += fmt::format("| {}D | {:g} | {} | {} | {} | {} | {} |\n", r["dim"].get<int>(), r["cell_m"].get<double>(), r["order"].get<int>(),
-                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"), num(r["paper_ms"], "{:.3f}"), num(r["paper_over_this"], "{:.1f}"));
+      s += fmt::format("| {}D | {:g} | {} | {} | {} | {} | {} | {} |\n", r["dim"].get<int>(), r["cell_m"].get<double>(), r["order"].get<int>(),
+                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"), num(r["paper_ms"], "{:.3f}"), num(r["paper_over_this"], "{:.1f}"),
+                       md_cell(bench_run_status(r)));
   }
   return s;
 }

@@ -287,7 +287,10 @@ json cost_section(const ReportInputs& in) {
                     {"ms_per_step", b.ms_per_step},
                     {"ms_per_step_mean", b.ms_per_step_mean},
                     {"paper_ms", b.paper_ms > 0 ? json(b.paper_ms) : json(nullptr)},
-                    {"paper_over_this", b.paper_ms > 0 ? json(b.paper_ms / b.ms_per_step) : json(nullptr)}});
+                    {"paper_over_this", b.paper_ms > 0 ? json(b.paper_ms / b.ms_per_step) : json(nullptr)},
+                    {"status", b.ok() ? "ok" : "failed"},
+                    {"failed_at_s", b.ok() ? json(nullptr) : json(b.failed_at_s)},
+                    {"failure", b.failure}});
   return {{"bench_csv", in.bench.empty() ? json(nullptr) : json("bench/bench.csv")},
           {"conditions", in.bench_conditions},
           {"paper_table_1_ms",

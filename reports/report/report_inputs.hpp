@@ -33,6 +33,11 @@ struct BenchRow {
   double ms_per_step = 0.0;       ///< median over timing windows
   double ms_per_step_mean = 0.0;  ///< whole measured span / steps
   double paper_ms = 0.0;          ///< the paper's Table 1 value, 0 if not tabulated
+  /// Empty when every step ran; otherwise the stepper's failure ("particle left the box", ...): the run
+  /// stopped at the step that failed and the timings are those of the steps before it (NaN if none).
+  std::string failure;
+  double failed_at_s = 0.0;       ///< simulated time of the step that failed (when failure is set)
+  bool ok() const { return failure.empty(); }
 };
 
 /// A figure command recorded by the driver: the figure's stem and the gnuplot command line.
@@ -62,7 +67,8 @@ struct ReportInputs {
 /// (the other inputs are optional: the report says what is missing).
 ReportInputs load_inputs(const fs::path& out, const fs::path& readme);
 
-/// Reads a bench.csv. \throws std::runtime_error naming the file and column.
+/// Reads a bench.csv (status "failed" rows keep their failure, time and the timings before it, NaN
+/// where none). \throws std::runtime_error naming the file and column.
 std::vector<BenchRow> read_bench_csv(const fs::path& path);
 
 /// The bullets ("* …", continuation lines joined) of the Markdown section whose

@@ -18,6 +18,11 @@ double number_or_nan(const nlohmann::json& value) {
 
 std::string num(const nlohmann::json& value, const char* spec) { return num(number_or_nan(value), spec); }
 
+std::string bench_run_status(const nlohmann::json& cost_row) {
+  if (cost_row.value("status", std::string("ok")) == "ok") return "ok";
+  return fmt::format("failed at t = {} s: {}", num(cost_row["failed_at_s"], "{:.4g}"), cost_row.value("failure", std::string()));
+}
+
 std::string html_escape(const std::string& text) {
   std::string s;
   s.reserve(text.size());

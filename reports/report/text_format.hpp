@@ -21,6 +21,9 @@ std::string html_escape(const std::string& text);
 /// Inline Markdown of the README (`code`, **bold**) to HTML; everything else escaped.
 std::string inline_markdown_to_html(const std::string& text);
 
+/// A cost row's run, as the cost tables show it: "ok", or "failed at t = 1.11 s: particle left the box".
+std::string bench_run_status(const nlohmann::json& cost_row);
+
 /// A Markdown table cell: '|' and newlines escaped.
 std::string md_cell(const std::string& text);
 

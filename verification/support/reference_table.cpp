@@ -66,6 +66,19 @@ std::vector<double> read_column(const std::string& path, const std::string& colu
     return values;
 }
 
+std::vector<std::string> read_text_column(const std::string& path, const std::string& column) {
+    std::vector<std::string> values;
+    try {
+        TableReader<1> in(path);
+        in.read_header(io::ignore_extra_column, column);
+        char* cell = nullptr;
+        while (in.read_row(cell)) values.emplace_back(cell != nullptr ? cell : "");
+    } catch (const io::error::base& e) {
+        fail(path, e.what());
+    }
+    return values;
+}
+
 ReferenceSeries read_two_column_table(const std::string& path, const std::string& x_column,
                                       const std::string& y_column) {
     ReferenceSeries s{stem(path) + ":" + y_column, {}, {}};

@@ -1,0 +1,106 @@
+// Claims C5 and C6 on a bench.csv written by the solver's own writer (cost_table_csv) and read back by the
+// report's reader: a configuration whose run failed is read with its failure and is named, not judged.
+#include "report/cost_claims.hpp"
+#include "report/report_inputs.hpp"
+#include "wcbsmpm/cost_benchmark.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace r = wcbsmpm::report;
+using nlohmann::json;
+
+constexpr double tank_length_m = 1.61, tank_height_m = 0.6;  // the bench's dam-break tank
+
+/// Serial 3D rows, q = 1–3 at Δ = 0.04, 0.02, 0.01 m, ms = 1e-4 · cells · 1.5^(q−1): every order ratio is 1.5
+/// (inside the C5 band) and every log–log slope is 1 (C6). The q = 3, Δ = 0.01 m run failed at t = 1.11 s,
+/// timed over its first windows only; its ms, 0.4 of the others' trend, would put C5 and C6 out of band if
+/// it were judged (q2→q3 ×0.6, and a q = 3 slope of 0.67).
+std::vector<wcbsmpm::CostRow> table_with_a_failed_row() {
+  std::vector<wcbsmpm::CostRow> rows;
+  for (const double cell : {0.04, 0.02, 0.01})
+    for (int q = 1; q <= 3; ++q) {
+      wcbsmpm::CostRow row;
+      row.dim = 3;
+      row.order = q;
+      row.cell_m = cell;
+      row.n_particles = 100;
+      row.steps = 1000;
+      row.ms_per_step = 1e-4 * r::bench_cells(cell, tank_length_m, tank_height_m) * std::pow(1.5, q - 1);
+      row.ms_per_step_mean = row.ms_per_step;
+      row.paper_ms = wcbsmpm::paper_table_1_ms(q, cell);
+      rows.push_back(row);
+    }
+  rows.back().failure = "particle left the box";
+  rows.back().failed_at_s = 1.11009;
+  rows.back().ms_per_step *= 0.4;
+  return rows;
+}
+
+fs::path write_csv(const std::vector<wcbsmpm::CostRow>& rows, const std::string& name) {
+  const fs::path path = fs::temp_directory_path() / ("wcbsmpm_cost_claims_test_" + name + ".csv");
+  std::ofstream(path) << wcbsmpm::cost_table_csv(rows, {"0123456789ab", "2 cores (test)", "0 0 0", "0 0 0"});
+  return path;
+}
+
+const json& check_of(const json& claim, const std::string& scope) {
+  for (const auto& k : claim["checks"])
+    if (k["scope"] == scope) return k;
+  throw std::runtime_error("no check with scope " + scope);
+}
+
+TEST(CostClaimsFromBenchCsv, AFailedRowIsReadBackWithItsFailureTimeAndNaNTimings) {
+  auto rows = table_with_a_failed_row();
+  rows[0].failure = "non-finite state";  // failed in the warm-up: no window timed
+  rows[0].failed_at_s = 0.002;
+  rows[0].steps = 0;
+  rows[0].ms_per_step = rows[0].ms_per_step_mean = std::numeric_limits<double>::quiet_NaN();
+  const auto read = r::read_bench_csv(write_csv(rows, "read"));
+  ASSERT_EQ(read.size(), rows.size());
+  EXPECT_EQ(read[0].failure, "non-finite state");
+  EXPECT_DOUBLE_EQ(read[0].failed_at_s, 0.002);
+  EXPECT_TRUE(std::isnan(read[0].ms_per_step));
+  EXPECT_TRUE(std::isnan(read[0].ms_per_step_mean));
+  EXPECT_EQ(read.back().failure, "particle left the box");
+  EXPECT_NEAR(read.back().failed_at_s, 1.11009, 1e-5);  // printed to 6 significant digits
+  for (std::size_t i = 1; i + 1 < read.size(); ++i) {
+    EXPECT_TRUE(read[i].ok()) << i;
+    EXPECT_NEAR(read[i].ms_per_step, rows[i].ms_per_step, 1e-5 * rows[i].ms_per_step);  // 6 digits
+  }
+}
+
+TEST(CostClaimsFromBenchCsv, TheFailedRowIsNamedAndNotJudged) {
+  const auto read = r::read_bench_csv(write_csv(table_with_a_failed_row(), "judged"));
+  const json c5 = r::claim_c5(read), c6 = r::claim_c6(read, tank_length_m, tank_height_m);
+  EXPECT_EQ(c5["verdict"], "PASS") << c5.dump(1);
+  EXPECT_EQ(c6["verdict"], "PASS") << c6.dump(1);
+  const json& fine = check_of(c5, "3D, Δ = 0.01 m");
+  EXPECT_EQ(fine["numbers"]["ratios_q_to_q_plus_1"].size(), 1u);  // q1→q2 only
+  const std::string named = "not judged: q3 Δ = 0.01 m failed at t = 1.11 s (particle left the box)";
+  EXPECT_NE(fine["detail"].get<std::string>().find(named), std::string::npos) << fine["detail"];
+  EXPECT_EQ(check_of(c5, "3D, Δ = 0.02 m")["detail"].get<std::string>().find("not judged"), std::string::npos);
+  const json& slopes = check_of(c6, "3D");
+  EXPECT_EQ(slopes["numbers"]["q3"]["cells"].size(), 2u);
+  EXPECT_NEAR(slopes["numbers"]["q3"]["slope"].get<double>(), 1.0, 1e-4);  // 6-digit ms
+  EXPECT_NE(slopes["detail"].get<std::string>().find(named), std::string::npos) << slopes["detail"];
+}
+
+TEST(CostClaimsFromBenchCsv, TheSameTimingsJudgedAsIfTheRunHadNotFailedFailBothClaims) {
+  // The control of the test above: its PASS comes from leaving the failed row out, not from the band.
+  auto rows = table_with_a_failed_row();
+  rows.back().failure.clear();
+  const auto read = r::read_bench_csv(write_csv(rows, "control"));
+  EXPECT_EQ(r::claim_c5(read)["verdict"], "FAIL");
+  EXPECT_EQ(r::claim_c6(read, tank_length_m, tank_height_m)["verdict"], "FAIL");
+}
+
+}  // namespace
