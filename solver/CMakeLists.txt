@@ -15,20 +15,26 @@ add_custom_target(wcbsmpm_version
   BYPRODUCTS ${WCBSMPM_VERSION_HEADER}
   COMMENT "version header")
 
+# The case loader alone (TOML + --set overrides → CaseConfig): what the fuzzer links, without the kernels.
+add_library(wcbsmpm_case src/case_config.cpp)
+target_include_directories(wcbsmpm_case PUBLIC include)
+target_link_libraries(wcbsmpm_case PRIVATE fmt::fmt tomlplusplus::tomlplusplus wcbsmpm_warnings)
+
 add_library(wcbsmpm_solver
   src/bspline_basis.cpp
-  src/case_config.cpp
   src/checkpoint.cpp
   src/cost_benchmark.cpp
   src/grid.cpp
   src/log.cpp
   src/output.cpp
   src/runner.cpp
-  src/setup.cpp)
+  src/setup.cpp
+  src/stepper_2d.cpp
+  src/stepper_3d.cpp)
 add_dependencies(wcbsmpm_solver wcbsmpm_version)
 target_include_directories(wcbsmpm_solver PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(wcbsmpm_solver
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
+  PUBLIC wcbsmpm_case Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json wcbsmpm_warnings)
 target_sources(wcbsmpm_solver PRIVATE src/knot_vector.cpp)
 target_compile_definitions(wcbsmpm_solver PRIVATE WCBSMPM_OPENMP=1)

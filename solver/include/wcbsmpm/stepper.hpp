@@ -58,18 +58,7 @@ class Stepper {
 
   /// Advance by dt (s): steps 1–9 with the weights of x_p^k, in one
   /// parallel region (in_parallel_region).
-  void step(double dt) {
-    advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
-    const double t_new = time_;
-    const int threads = region_threads();
-    const std::size_t n = particles_.n_particles();
-    schedule_.prepare(n, threads);
-    first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
-    in_parallel_region([&] { run_kernels(dt, t_new); });
-    report_first_bad_particle();
-    if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
-    ++n_steps_;
-  }
+  void step(double dt);
 
   /// Steps between two reorderings of the particles (sort_particles): in 50
   /// steps at the CFL limit of the sound speed, a particle moves less than a
@@ -192,5 +181,33 @@ class Stepper {
   StepFailure failure_;
   std::vector<std::array<std::size_t, 3>> first_bad_;  // [thread]: lowest index of each kind of offence
 };
+
+// Not inline: with the explicit instantiations below, a file that steps the dam-break fluid compiles
+// none of the kernels (they are compiled once, in stepper_2d.cpp and stepper_3d.cpp).
+template <int Dim, int Order, class Fluid>
+void Stepper<Dim, Order, Fluid>::step(double dt) {
+  advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
+  const double t_new = time_;
+  const int threads = region_threads();
+  const std::size_t n = particles_.n_particles();
+  schedule_.prepare(n, threads);
+  first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
+  in_parallel_region([&] { run_kernels(dt, t_new); });
+  report_first_bad_particle();
+  if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
+  ++n_steps_;
+}
+
+// The solver's orders (basis.order = 1 to 5) in 2D and 3D with the weakly compressible fluid.
+extern template class Stepper<2, 1>;
+extern template class Stepper<2, 2>;
+extern template class Stepper<2, 3>;
+extern template class Stepper<2, 4>;
+extern template class Stepper<2, 5>;
+extern template class Stepper<3, 1>;
+extern template class Stepper<3, 2>;
+extern template class Stepper<3, 3>;
+extern template class Stepper<3, 4>;
+extern template class Stepper<3, 5>;
 
 }  // namespace wcbsmpm
