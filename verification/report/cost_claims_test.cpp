@@ -46,10 +46,13 @@ std::vector<wcbsmpm::CostRow> table_with_a_failed_row() {
   return rows;
 }
 
-fs::path write_csv(const std::vector<wcbsmpm::CostRow>& rows, const std::string& name) {
+/// The rows through bench.csv: written by the solver's cost_table_csv, read by the report's read_bench_csv.
+std::vector<r::BenchRow> through_bench_csv(const std::vector<wcbsmpm::CostRow>& rows, const std::string& name) {
   const fs::path path = fs::temp_directory_path() / ("wcbsmpm_cost_claims_test_" + name + ".csv");
   std::ofstream(path) << wcbsmpm::cost_table_csv(rows, {"0123456789ab", "2 cores (test)", "0 0 0", "0 0 0"});
-  return path;
+  auto read = r::read_bench_csv(path);
+  fs::remove(path);
+  return read;
 }
 
 const json& check_of(const json& claim, const std::string& scope) {
@@ -64,7 +67,7 @@ TEST(CostClaimsFromBenchCsv, AFailedRowIsReadBackWithItsFailureTimeAndNaNTimings
   rows[0].failed_at_s = 0.002;
   rows[0].steps = 0;
   rows[0].ms_per_step = rows[0].ms_per_step_mean = std::numeric_limits<double>::quiet_NaN();
-  const auto read = r::read_bench_csv(write_csv(rows, "read"));
+  const auto read = through_bench_csv(rows, "read");
   ASSERT_EQ(read.size(), rows.size());
   EXPECT_EQ(read[0].failure, "non-finite state");
   EXPECT_DOUBLE_EQ(read[0].failed_at_s, 0.002);
@@ -79,7 +82,7 @@ TEST(CostClaimsFromBenchCsv, AFailedRowIsReadBackWithItsFailureTimeAndNaNTimings
 }
 
 TEST(CostClaimsFromBenchCsv, TheFailedRowIsNamedAndNotJudged) {
-  const auto read = r::read_bench_csv(write_csv(table_with_a_failed_row(), "judged"));
+  const auto read = through_bench_csv(table_with_a_failed_row(), "judged");
   const json c5 = r::claim_c5(read), c6 = r::claim_c6(read, tank_length_m, tank_height_m);
   EXPECT_EQ(c5["verdict"], "PASS") << c5.dump(1);
   EXPECT_EQ(c6["verdict"], "PASS") << c6.dump(1);
@@ -98,7 +101,7 @@ TEST(CostClaimsFromBenchCsv, TheSameTimingsJudgedAsIfTheRunHadNotFailedFailBothC
   // The control of the test above: its PASS comes from leaving the failed row out, not from the band.
   auto rows = table_with_a_failed_row();
   rows.back().failure.clear();
-  const auto read = r::read_bench_csv(write_csv(rows, "control"));
+  const auto read = through_bench_csv(rows, "control");
   EXPECT_EQ(r::claim_c5(read)["verdict"], "FAIL");
   EXPECT_EQ(r::claim_c6(read, tank_length_m, tank_height_m)["verdict"], "FAIL");
 }
