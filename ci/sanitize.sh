@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds with AddressSanitizer + UBSan (preset debug-asan: -O2, assertions on) and runs the unit, transfer,
 # hydrostatic and reliability labels under it. The hydrostatic label is sanitizer-sized (WCBSMPM_SANITIZER_SIZED:
-# every check, shorter runs; verification/hydrostatic/CMakeLists.txt). About 15–17 minutes on 2 cores from fresh (16.8 at git 934336b).
+# every check, shorter runs; verification/hydrostatic/CMakeLists.txt). About 15–17 minutes on 2 cores from fresh (16.8 at git c5b4b55).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash ci/install_deps.sh

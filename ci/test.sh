@@ -3,7 +3,7 @@
 # ci/sanitize.sh (ASan + UBSan) and the case-loader fuzzer for 60 s (ci/fuzz.sh).
 # Usage: ci/test.sh [--fast] [CTEST ARGS...]   (--fast: the Release ctest only; arguments go to that ctest)
 # About 26–30 minutes on a fresh 2-core machine (installs ≈ 0–2, Release build ≈ 4.7–5.5, ctest ≈ 2.7–3.2, sanitizer build
-# and tests ≈ 15–17, fuzzer ≈ 1.5; a fresh clone of git 934336b took 26 min 19 s on 2026-12-17, packages installed).
+# and tests ≈ 15–17, fuzzer ≈ 1.5; a fresh clone of git c5b4b55 took 26 min 19 s on 2026-12-17, packages installed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0
