@@ -4,14 +4,11 @@
 #include "reference_table.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <system_error>
 
 namespace wcbsmpm::report {
 namespace {
@@ -31,16 +28,6 @@ std::string trim(std::string s) {
   return s.substr(b, e - b + 1);
 }
 
-/// A number as bench.csv prints it: finite, "nan", or empty (NaN). \throws std::runtime_error otherwise.
-double parse_timing(const std::string& path, const std::string& text, const char* column) {
-  if (text.empty()) return std::numeric_limits<double>::quiet_NaN();
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc{} || end != text.data() + text.size())
-    throw std::runtime_error(path + ": column " + column + ": '" + text + "' is not a number");
-  return v;
-}
-
 }  // namespace
 
 nlohmann::json read_json(const fs::path& path) {
@@ -56,13 +43,8 @@ nlohmann::json read_json(const fs::path& path) {
 std::vector<BenchRow> read_bench_csv(const fs::path& path) {
   const std::string p = path.string();
   auto col = [&p](const char* name) { return verification::read_column(p, name); };
-  // The timings of a failed row are NaN when it failed before its first window, so they are read as text.
-  auto timing = [&p](const char* name) {
-    const auto text = verification::read_text_column(p, name);
-    std::vector<double> v(text.size());
-    for (std::size_t i = 0; i < text.size(); ++i) v[i] = parse_timing(p, text[i], name);
-    return v;
-  };
+  // NaN where a failed row has no value: timings when it failed before its first window, failed_at_s when ok.
+  auto timing = [&p](const char* name) { return verification::read_column_or_nan(p, name); };
   const auto dim = col("dim"), order = col("order"), cell = col("cell"), particles = col("n_particles"),
              dofs = col("n_dofs"), threads = col("threads"), steps = col("steps"), paper = col("paper_ms");
   const auto ms = timing("ms_per_step"), mean = timing("ms_per_step_mean"), failed_at = timing("failed_at_s");

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 namespace wcbsmpm::verification {
@@ -50,20 +52,33 @@ std::string stem(const std::string& path) {
     return dot == std::string::npos ? s : s.substr(0, dot);
 }
 
-}  // namespace
-
-std::vector<double> read_column(const std::string& path, const std::string& column) {
+/// One numeric column; with allow_none, an empty cell or "nan" reads as NaN.
+std::vector<double> read_numeric_column(const std::string& path, const std::string& column, bool allow_none) {
     std::vector<double> values;
     try {
         TableReader<1> in(path);
         in.read_header(io::ignore_extra_column, column);
         char* cell = nullptr;
-        while (in.read_row(cell)) values.push_back(to_double(path, in.get_file_line(), cell, column.c_str()));
+        while (in.read_row(cell)) {
+            const bool none = cell == nullptr || *cell == '\0' || std::string_view(cell) == "nan";
+            values.push_back(allow_none && none ? std::numeric_limits<double>::quiet_NaN()
+                                                : to_double(path, in.get_file_line(), cell, column.c_str()));
+        }
     } catch (const io::error::base& e) {
         fail(path, e.what());
     }
     if (values.empty()) fail(path, "no data rows");
     return values;
+}
+
+}  // namespace
+
+std::vector<double> read_column(const std::string& path, const std::string& column) {
+    return read_numeric_column(path, column, false);
+}
+
+std::vector<double> read_column_or_nan(const std::string& path, const std::string& column) {
+    return read_numeric_column(path, column, true);
 }
 
 std::vector<std::string> read_text_column(const std::string& path, const std::string& column) {

@@ -28,6 +28,10 @@ ReferenceSeries read_two_column_table(const std::string& path, const std::string
 /// solver's probes.csv). \throws std::runtime_error naming the file.
 std::vector<double> read_column(const std::string& path, const std::string& column);
 
+/// read_column, but an empty cell or "nan" reads as NaN (columns that may hold no value, e.g.
+/// bench.csv's timings of a run that failed before it was timed). \throws as read_column.
+std::vector<double> read_column_or_nan(const std::string& path, const std::string& column);
+
 /// Reads one named column as text, one string per data row, cells as written (empty cells kept).
 /// \throws std::runtime_error naming the file if it cannot be opened or the column is missing.
 std::vector<std::string> read_text_column(const std::string& path, const std::string& column);
