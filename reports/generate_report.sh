@@ -9,7 +9,7 @@
 #   --no-build     use the binaries already in the build tree (the ctest fixture of label `report`)
 #   --convergence  folder of the convergence tables (default BUILD/verification/runs/convergence,
 #                  written by `ctest -L convergence`; the report says "not yet measured" without it)
-# The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, five sensitivity variants (q = 2,
+# The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, seven sensitivity variants (q = 2,
 # Δ = 0.02 m) and the cost benchmark: 12 minutes on 2 cores (measured). A case is re-run only if its
 # inputs or the solver binary changed since its last completed run (a stamp in each run folder).
 # Writes OUT/index.html, OUT/report.md, OUT/metrics.json, OUT/figures/, OUT/runs/, OUT/bench/, OUT/validation/.
@@ -84,6 +84,9 @@ if [ $quick = 0 ]; then
   runs+=("sensitivity_c50|$case_2d|fluid.c=50.0")
   runs+=("sensitivity_c200|$case_2d|fluid.c=200.0 time.dt=5.0e-6")
   runs+=("sensitivity_cfl|verification/cases/dambreak_lobovsky_h300_cfl.toml|")
+  # The boundary model (SPEC §2.4): the first revision's gate contact at particle centres, and its holding walls.
+  runs+=("sensitivity_gate_centre|$case_2d|gate.contact=\"centre\"")
+  runs+=("sensitivity_walls_holding|$case_2d|walls.contact=\"holding\"")
 fi
 
 # run_case NAME CASE SETS: runs into $out/runs/NAME unless its stamp is current.

@@ -43,6 +43,10 @@ std::string describe_variant(const json& s) {
     parts.push_back(fmt::format("Δt = {:g} s", s["fixed_dt_s"].get<double>()));
   if (s["particles_per_cell"].get<int>() != 2) parts.push_back(fmt::format("{} particles per cell per axis", s["particles_per_cell"].get<int>()));
   if (s["clamp_negative_pressure"].get<bool>()) parts.push_back("negative pressure clamped");
+  // Runs of the first revision's boundary model (SPEC §2.4 before its revision).
+  if (s.value("gate_contact", "extent") == "centre") parts.push_back("gate stops particle centres");
+  if (s.value("wall_contact", "separable") == "holding") parts.push_back("walls hold the fluid both ways");
+  if (s.value("placement", "uniform") != "uniform") parts.push_back(s.value("placement", "") + " particle placement");
   std::string text;
   for (const auto& p : parts) text += (text.empty() ? "" : ", ") + p;
   return text.empty() ? "paper set-up" : text;

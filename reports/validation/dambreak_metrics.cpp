@@ -136,7 +136,10 @@ json to_json(const RunMetrics& m) {
                    {"cfl", s.cfl > 0 ? json(s.cfl) : json(nullptr)},
                    {"front_gap_cells", s.front_gap_cells},
                    {"particles_per_cell", s.particles_per_cell},
-                   {"clamp_negative_pressure", s.clamp_negative_pressure}};
+                   {"clamp_negative_pressure", s.clamp_negative_pressure},
+                   {"gate_contact", s.gate_contact},
+                   {"wall_contact", s.wall_contact},
+                   {"placement", s.placement}};
   j["cost"] = {{"ms_per_step", m.cost.ms_per_step},
                {"wall_time_s", m.cost.wall_time_s},
                {"n_steps", m.cost.n_steps},

@@ -56,6 +56,9 @@ std::string RunSettings::variant() const {
   else if (fixed_dt_s != 1.0e-5) add(fmt::format("dt{:g}", fixed_dt_s));
   if (particles_per_cell != 2) add(fmt::format("ppc{}", particles_per_cell));
   if (clamp_negative_pressure) add("clamped");
+  if (has_gate && gate_contact != "extent") add("gate" + gate_contact);
+  if (wall_contact != "separable") add("walls" + wall_contact);
+  if (placement != "uniform") add(placement);
   return v;
 }
 
@@ -82,6 +85,10 @@ RunSettings settings_from_case(const json& c) {
     s.front_gap_cells = number(c, {"probes", "front_gap_cells"}, where);
   if (c.contains("fluid") && c["fluid"].contains("clamp_negative_pressure"))
     s.clamp_negative_pressure = at(c, {"fluid", "clamp_negative_pressure"}, where).get<bool>();
+  if (s.has_gate && c["gate"].contains("contact")) s.gate_contact = at(c, {"gate", "contact"}, where).get<std::string>();
+  if (c.contains("walls") && c["walls"].contains("contact"))
+    s.wall_contact = at(c, {"walls", "contact"}, where).get<std::string>();
+  if (blocks[0].contains("placement")) s.placement = at(blocks[0], {"placement"}, where + " block[0]").get<std::string>();
   return s;
 }
 

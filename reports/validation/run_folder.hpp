@@ -27,6 +27,9 @@ struct RunSettings {
   double cfl = 0.0;               ///< case.time.cfl, 0 if the run has a fixed Δt
   double front_gap_cells = 0.0;   ///< case.probes.front_gap_cells
   bool clamp_negative_pressure = false;
+  std::string gate_contact = "extent";      ///< case.gate.contact (SPEC §2.4)
+  std::string wall_contact = "separable";   ///< case.walls.contact (SPEC §2.4)
+  std::string placement = "uniform";        ///< case.block[0].placement
   int dim = 2;
 
   /// L* of the downstream wall, tank_length / h0.
@@ -38,7 +41,9 @@ struct RunSettings {
     return (tank_length_m - 0.5 * spacing_x_m / particles_per_cell) / h0_m;
   }
   /// The paper's set-up (SPEC §3.1) apart from order and Δ: gate at 2 m/s,
-  /// c = 100 m/s, fixed Δt = 1e-5 s, unclamped pressure, 2 particles per cell, 2D.
+  /// c = 100 m/s, fixed Δt = 1e-5 s, unclamped pressure, 2 particles per cell, 2D,
+  /// with SPEC §2.4's boundary model (gate contact at the extent, separable walls)
+  /// and the paper's particle layout.
   bool is_paper_setup() const;
   /// Short description of what differs from the paper's set-up ("" if nothing).
   std::string variant() const;

@@ -37,6 +37,12 @@ const std::vector<KeySpec>& case_keys() {
       {"initial_velocity.sine_axis", "integer", "-", "0", "0 … dim−1", "axis a of the sine velocity"},
       {"gate.x", "float", "m", "required in [gate]", "inside (0, Lx)", "position of the vertical gate plate; no [gate] table means no gate"},
       {"gate.speed", "float", "m/s", "0", ">= 0", "lifting speed of the gate; 0 means instantaneous removal"},
+      {"gate.contact", "string", "-", "\"extent\"", "\"extent\" or \"centre\"",
+       "where the plate stops a particle above its bottom edge: at its extent, centre ± half its width along x (its share of the block lattice: cell/ppc, or its Gauss weight's share; SPEC §2.4), or at its centre (the first revision: the column's last particles creep half a spacing into the plate before it lifts)"},
+      {"walls.contact", "string", "-", "\"separable\"", "\"separable\" or \"holding\"",
+       "free-slip walls normal to x and y: separable holds a wall DOF while the fluid moves or is pushed into the wall and releases it when both its velocity and acceleration point away (SPEC §2.4 revised: a splash falls back from the ceiling); holding zeroes the wall DOFs' normal velocity and acceleration both ways (the first revision: fluid that reaches the ceiling stays on it)"},
+      {"walls.contact_z", "string", "-", "\"holding\"", "\"holding\" or \"separable\"",
+       "the walls normal to z (3D), as walls.contact; holding by default: the paper's one-cell-thick slab stands for a 2D flow, whose symmetry planes hold v_z = 0 both ways"},
       {"time.end", "float", "s", "required", "> 0", "end time"},
       {"time.dt", "float", "s", "one of dt/cfl", "> 0, CFL number <= time.max_cfl", "fixed time step"},
       {"time.cfl", "float", "-", "one of dt/cfl", "(0, time.max_cfl]", "CFL number C: Δt = C·min Δ/(c + |v|max), recomputed each step"},
@@ -403,7 +409,20 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
     if (!(c.gate_x_m > 0.0 && c.gate_x_m < c.domain_size_m[0])) r.fail("gate.x", *gate->get("x"), "a position inside (0, Lx)");
     c.gate_speed_m_per_s = r.real(*gate, "gate.", "speed", 0.0);
     if (!(c.gate_speed_m_per_s >= 0.0)) r.fail("gate.speed", *gate->get("speed"), "a lifting speed >= 0 (0: instantaneous removal)");
+    const std::string contact = r.string(*gate, "gate.", "contact", std::string("extent"));
+    if (contact != "extent" && contact != "centre") r.fail("gate.contact", *gate->get("contact"), "\"extent\" or \"centre\"");
+    c.gate_contact_at_centre = contact == "centre";
   }
+
+  auto& walls = r.table(root, "walls");
+  const std::string wall_contact = r.string(walls, "walls.", "contact", std::string("separable"));
+  if (wall_contact != "separable" && wall_contact != "holding")
+    r.fail("walls.contact", *walls.get("contact"), "\"separable\" or \"holding\"");
+  c.walls_holding = wall_contact == "holding";
+  const std::string wall_contact_z = r.string(walls, "walls.", "contact_z", std::string("holding"));
+  if (wall_contact_z != "separable" && wall_contact_z != "holding")
+    r.fail("walls.contact_z", *walls.get("contact_z"), "\"holding\" or \"separable\"");
+  c.walls_z_holding = wall_contact_z == "holding";
 
   auto& time = r.table(root, "time");
   c.end_time_s = r.real(time, "time.", "end", std::nullopt);

@@ -109,7 +109,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     auto particles = make_particles<Dim>(config, grid, fluid.eos);
     steppers.push_back(std::make_unique<Stepper<Dim, Order>>(
         std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
-        make_gate(config), config.relative_mass_threshold));
+        make_gate(config), config.relative_mass_threshold, StepChecks{}, make_wall_contacts(config)));
     set_threads(count);
     for (long long k = 0; k < plan.warm_up && !steppers.back()->failure().failed; ++k) steppers.back()->step(dt);
   }

@@ -52,7 +52,11 @@ void Grid<Dim>::clear(const DofBox<Dim>& box) {
 }
 
 template <int Dim>
-SlipWalls<Dim>::SlipWalls(const Grid<Dim>& grid) : stride_(grid.strides()), all_(grid.all_dofs()) {}
+SlipWalls<Dim>::SlipWalls(const Grid<Dim>& grid, WallContacts contacts)
+    : stride_(grid.strides()), all_(grid.all_dofs()), size_(grid.size()) {
+  contact_.fill(contacts.x_and_y);
+  if constexpr (Dim == 3) contact_[2] = contacts.z;
+}
 
 template class Grid<2>;
 template class Grid<3>;

@@ -62,7 +62,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const double h_min = spacing.minCoeff();
   const StepChecks checks{config.min_density_ratio * config.rho0_kg_per_m3, config.max_density_ratio * config.rho0_kg_per_m3};
   Stepper<Dim, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
-                              make_gate(config), config.relative_mass_threshold, checks);
+                              make_gate(config), config.relative_mass_threshold, checks, make_wall_contacts(config));
   const auto& state = stepper.particles();
   if (restarting) stepper.restore_clock(progress.time, progress.clock_error, progress.n_steps);
 

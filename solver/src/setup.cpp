@@ -120,7 +120,7 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
       Vec<Dim> v = v0;
       const int axis = config.sine_velocity_axis;
       v[axis] += config.sine_velocity_amplitude_m_per_s * std::sin(M_PI * x[axis] / grid.size()[axis]);
-      particles.add(x, v, density * volume, density, pressure);
+      particles.add(x, v, density * volume, density, pressure, 0.5 * axes[0].length[k % axes[0].x.size()]);
     }
   }
   return particles;
@@ -135,7 +135,13 @@ Gate make_gate(const CaseConfig& config) {
   gate.present = config.has_gate;
   gate.position = config.gate_x_m;
   gate.speed = config.gate_speed_m_per_s;
+  gate.contact = config.gate_contact_at_centre ? GateContact::centre : GateContact::extent;
   return gate;
+}
+
+WallContacts make_wall_contacts(const CaseConfig& config) {
+  const auto contact = [](bool holding) { return holding ? WallContact::holding : WallContact::separable; };
+  return {contact(config.walls_holding), contact(config.walls_z_holding)};
 }
 
 template Grid<2> make_grid<2>(const CaseConfig&);

@@ -52,7 +52,7 @@ HydrostaticResult run(const CaseConfig& config, double end_time, HydrostaticStar
   const StepChecks checks{config.min_density_ratio * config.rho0_kg_per_m3,
                           config.max_density_ratio * config.rho0_kg_per_m3};
   Stepper<2, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<2>(config.gravity_m_per_s2),
-                            make_gate(config), config.relative_mass_threshold, checks);
+                            make_gate(config), config.relative_mass_threshold, checks, make_wall_contacts(config));
   std::vector<double> scratch;
   const TaitHydrostatics exact{config.rho0_kg_per_m3, config.sound_speed_m_per_s, config.gamma,
                                -config.gravity_m_per_s2[1], totals(stepper.particles(), scratch).mass / width};

@@ -23,7 +23,7 @@ std::vector<ParticleSample> run(const CaseConfig& config, const std::vector<doub
   const StepChecks checks{config.min_density_ratio * config.rho0_kg_per_m3,
                           config.max_density_ratio * config.rho0_kg_per_m3};
   Stepper<2, Order> stepper(std::move(grid), std::move(particles), fluid, make_vector<2>(config.gravity_m_per_s2),
-                            make_gate(config), config.relative_mass_threshold, checks);
+                            make_gate(config), config.relative_mass_threshold, checks, make_wall_contacts(config));
   const double dt = *config.time_step_s;
   std::vector<ParticleSample> samples;
   for (const double t : times) {

@@ -17,3 +17,8 @@ gtest_discover_tests(particle_order_test PROPERTIES LABELS transfer ENVIRONMENT 
 # The grid loops on the DOFs the stencils cover (StripSchedule::grid_box): particles moved across the grid.
 wcbsmpm_gtest(grid_box_test transfer grid_box_test.cpp)
 gtest_discover_tests(grid_box_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The separable walls through the stepper: a blob thrown at the ceiling falls back, one moving away from a side
+# wall leaves it (both fail with the holding walls, which the tests also run), no particle crosses a wall by rounding.
+wcbsmpm_gtest(wall_contact_test transfer wall_contact_test.cpp)
+gtest_discover_tests(wall_contact_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)

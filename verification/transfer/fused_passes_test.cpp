@@ -54,7 +54,7 @@ long differing_fields(int threads, int n_steps) {
     schedule.build(weights);
     particles_to_grid(particles, weights, schedule, grid);
     update_grid(dt, threshold, g, walls, grid);
-    grid_to_particles(grid, weights, dt, stepper.gate(), stepper.time(), particles);
+    grid_to_particles(grid, weights, dt, stepper.gate(), stepper.time(), walls, particles);
     remap_velocity(particles, weights, schedule, threshold, walls, grid);
     update_stress(grid, weights, dt, fluid, particles);
     if (k % Stepper<Dim, Order>::sort_interval == 0) {  // as the stepper reorders its particles

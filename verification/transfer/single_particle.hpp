@@ -108,7 +108,7 @@ template <int Dim, int Order>
 struct OneParticle {
   Grid<Dim> grid{box_size<Dim>(), box_cells<Dim>(), Order};
   TensorBasis<Dim, Order> basis{grid.knot_vectors()};
-  SlipWalls<Dim> walls{grid};
+  SlipWalls<Dim> walls{grid, {WallContact::separable, WallContact::separable}};  // separable on every face
   StripSchedule schedule{grid, Order};
   Particles<Dim> particles;
   std::vector<ParticleWeights<Dim, Order>> weights;
@@ -152,6 +152,13 @@ struct OneParticle {
   bool on_wall(DofIndex I, int a) const {
     const int i = dof_indices(I)[static_cast<std::size_t>(a)];
     return i == 0 || i == grid.n_dofs(a) - 1;
+  }
+
+  /// Whether a component u along axis a of DOF I points into the wall DOF I
+  /// is on (false off the walls).
+  bool into_wall(DofIndex I, int a, double u) const {
+    const int i = dof_indices(I)[static_cast<std::size_t>(a)];
+    return (i == 0 && u < 0.0) || (i == grid.n_dofs(a) - 1 && u > 0.0);
   }
 };
 

@@ -91,7 +91,7 @@ TYPED_TEST(SingleParticleTransfer, G2PReturnsTheVelocityP2GProduced) {
       p.grid.v_I(I) = m_I > 0.0 ? Vec<D>(p.grid.mv_I(I) / m_I) : Vec<D>::Zero();
       p.grid.a_I(I) = m_I > 0.0 ? Vec<D>(p.grid.f_I(I) / m_I) : Vec<D>::Zero();
     }
-    grid_to_particles(p.grid, p.weights, dt, Gate{}, dt, p.particles);
+    grid_to_particles(p.grid, p.weights, dt, p.particles);
     const Vec<D> x_expected = x + dt * v, v_expected = v + dt * g;
     for (int a = 0; a < D; ++a) {
       EXPECT_NEAR(p.particles.x_p[0][a], x_expected[a], s * dt * v.norm() + tol::eps * x_expected.norm())
@@ -119,7 +119,7 @@ TYPED_TEST(SingleParticleTransfer, G2PReproducesLinearFieldsExactly) {
       p.grid.v_I(I) = A * p.greville(I) + b;
       p.grid.a_I(I) = B * p.greville(I) + c;
     }
-    grid_to_particles(p.grid, p.weights, 1.0, Gate{}, 1.0, p.particles);
+    grid_to_particles(p.grid, p.weights, 1.0, p.particles);
     const Vec<D> x_expected = x + A * x + b, v_expected = B * x + c;
     for (int a = 0; a < D; ++a) {
       EXPECT_NEAR(p.particles.x_p[0][a], x_expected[a], bound + tol::eps * x_expected.norm()) << "axis " << a;
@@ -193,49 +193,85 @@ TYPED_TEST(SingleParticleTransfer, InternalForcesSumToZeroAndTheirGrevilleMoment
   }
 }
 
-// SlipWalls::apply zeroes exactly the wall-normal component on the wall DOFs
-// (first and last DOF of each axis) and leaves every other number bit-identical.
-TYPED_TEST(SingleParticleTransfer, SlipWallsZeroExactlyTheWallNormalComponentOnWallDofs) {
+// The walls (SPEC §2.4) on random DOF fields. Step 4, separable: a wall DOF
+// whose v_I^{k+1} or a_I points into its wall is in contact and gets v_n = 0
+// and a_n − v_n/Δt (so that v^{k+1} = v + Δt a still holds), one whose both
+// point away keeps them; holding: both 0. Step 6: v̄_n = 0 on a DOF in contact; a DOF that separated keeps v̄_n
+// unless it points into the wall. Every other number stays bit-identical.
+TYPED_TEST(SingleParticleTransfer, WallsStopExactlyTheNormalMotionIntoThem) {
   constexpr int D = TypeParam::dim, Q = TypeParam::order;
+  const double dt = 1.0e-3;
   OneParticle<D, Q> p(box_size<D>() / 2, Vec<D>::Zero());
   std::mt19937_64 rng(transfer_test_seed + 5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Vec<D>> field(p.grid.n_dofs());
-  for (auto& f : field)
-    for (int a = 0; a < D; ++a) f[a] = u(rng);
-  const auto before = field;
-  p.walls.apply(field);
-  for (DofIndex I = 0; I < field.size(); ++I)
+  using Motion = Eigen::Matrix<double, 2 * D, 1>;  // [a_I, v_I^{k+1}]
+  std::vector<Motion> motion(p.grid.n_dofs());
+  std::vector<Vec<D>> v_bar(p.grid.n_dofs());
+  for (DofIndex I = 0; I < motion.size(); ++I)
     for (int a = 0; a < D; ++a) {
-      if (p.on_wall(I, a)) {
-        EXPECT_EQ(field[I][a], 0.0) << "DOF " << I << ", axis " << a;
-      } else {
-        EXPECT_EQ(field[I][a], before[I][a]) << "DOF " << I << ", axis " << a;
-      }
+      motion[I][a] = u(rng) / dt;
+      motion[I][D + a] = u(rng);
+      v_bar[I][a] = u(rng);
     }
+  auto separable = motion, holding = motion;
+  auto separable_bar = v_bar, holding_bar = v_bar;
+  const SlipWalls<D> holding_walls(p.grid, {WallContact::holding, WallContact::holding});
+  p.walls.stop_motion_into_walls(separable, 0, D, dt);
+  holding_walls.stop_motion_into_walls(holding, 0, D, dt);
+  p.walls.stop_remapped_velocity(separable_bar, 0, separable, D);
+  holding_walls.stop_remapped_velocity(holding_bar, 0, holding, D);
+  long in_contact = 0, separated = 0, separated_kept = 0;
+  for (DofIndex I = 0; I < motion.size(); ++I)
+    for (int a = 0; a < D; ++a) {
+      SCOPED_TRACE("DOF " + std::to_string(I) + ", axis " + std::to_string(a));
+      const double a_n = motion[I][a], v_n = motion[I][D + a];
+      const bool contact = p.into_wall(I, a, v_n) || p.into_wall(I, a, a_n), on_wall = p.on_wall(I, a);
+      EXPECT_EQ(separable[I][D + a], contact ? 0.0 : v_n);
+      EXPECT_EQ(separable[I][a], contact ? a_n - v_n / dt : a_n);
+      EXPECT_EQ(holding[I][D + a], on_wall ? 0.0 : v_n);
+      EXPECT_EQ(holding[I][a], on_wall ? 0.0 : a_n);
+      const bool keeps_v_bar = !on_wall || (!contact && !p.into_wall(I, a, v_bar[I][a]));
+      EXPECT_EQ(separable_bar[I][a], keeps_v_bar ? v_bar[I][a] : 0.0);
+      EXPECT_EQ(holding_bar[I][a], on_wall ? 0.0 : v_bar[I][a]);
+      in_contact += contact;
+      separated += on_wall && !contact;
+      separated_kept += on_wall && keeps_v_bar;
+    }
+  // The random fields exercise every branch.
+  EXPECT_GT(in_contact, 0);
+  EXPECT_GT(separated, 0);
+  EXPECT_GT(separated_kept, 0);
 }
 
-// Through the grid update (steps 3–4): a particle moving into the walls
-// next to them loses exactly the wall-normal momentum of the wall DOFs,
-// Σ_{I on wall a} m_I v_p,a, keeps all tangential momentum, and the
-// interpolated normal velocity and acceleration vanish on the wall itself.
-TYPED_TEST(SingleParticleTransfer, SlipWallsRemoveExactlyTheWallNormalMomentum) {
+// Through the grid update (steps 3–4), a particle next to a wall: the walls it
+// moves into or is pushed into (by gravity: the bed) take exactly the normal
+// momentum of their DOFs, Σ_{I on the wall} m_I (v_p + Δt g)_a, and its normal
+// velocity vanishes on them; a wall it moves away from, not pushed into it
+// (the ceiling), takes nothing. On every DOF, walls included, the update
+// stays v_I^{k+1} = v_I + Δt a_I: the wall's stop is an acceleration, which
+// step 5 (FLIP) gives to the particle (SlipWalls::stop_motion_into_walls).
+TYPED_TEST(SingleParticleTransfer, WallsRemoveExactlyTheNormalMomentumIntoThem) {
   constexpr int D = TypeParam::dim, Q = TypeParam::order;
   const double s = tol::stencil_sum(Q, D), dt = 1.0e-3;
   Vec<D> g = Vec<D>::Zero();
   g[1] = -9.81;
-  const Vec<D> v = test_velocity<D>();
+  const Vec<D> v = test_velocity<D>(), v_new = v + dt * g;
   for (const auto& [where, x] : test_positions<D>()) {
     SCOPED_TRACE(where);
     OneParticle<D, Q> p(x, v);
     p.p2g(g);
     update_grid(dt, 0.0, p.walls, p.grid);
     const double m_p = p.particles.m_p[0];
-    Vec<D> momentum = Vec<D>::Zero(), expected = m_p * (v + dt * g);
+    Vec<D> momentum = Vec<D>::Zero(), expected = m_p * v_new;
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
       momentum += p.grid.m_I(I) * p.grid.v_I(I);
-      for (int a = 0; a < D; ++a)
-        if (p.on_wall(I, a)) expected[a] -= p.grid.m_I(I) * (v[a] + dt * g[a]);
+      if (!(p.grid.m_I(I) > 0.0)) continue;
+      const Vec<D> v_I = p.grid.mv_I(I) / p.grid.m_I(I);
+      for (int a = 0; a < D; ++a) {
+        if (p.into_wall(I, a, v_new[a]) || p.into_wall(I, a, g[a])) expected[a] -= p.grid.m_I(I) * v_new[a];
+        EXPECT_NEAR(p.grid.v_I(I)[a], v_I[a] + dt * p.grid.a_I(I)[a], 4 * tol::eps * (v.norm() + dt * g.norm()))
+            << "DOF " << I << ", axis " << a;
+      }
     }
     for (int a = 0; a < D; ++a)
       EXPECT_NEAR(momentum[a], expected[a], s * m_p * (v.norm() + dt * g.norm())) << "axis " << a;
@@ -246,32 +282,37 @@ TYPED_TEST(SingleParticleTransfer, SlipWallsRemoveExactlyTheWallNormalMomentum) 
         y[a] = face;
         ParticleWeights<D, Q> w;
         p.basis.compute(y, w);
-        double normal_velocity = 0.0, normal_acceleration = 0.0;
+        double normal_velocity = 0.0;
         for_each_stencil_dof(p.grid, w, [&](DofIndex I, double S_Ip, const Vec<D>&) {
           normal_velocity += S_Ip * p.grid.v_I(I)[a];
-          normal_acceleration += S_Ip * p.grid.a_I(I)[a];
         });
-        EXPECT_NEAR(normal_velocity, 0.0, s * (v.norm() + dt * g.norm())) << "face " << face << " of axis " << a;
-        EXPECT_NEAR(normal_acceleration, 0.0, s * g.norm()) << "face " << face << " of axis " << a;
+        const bool into = face == 0.0 ? (v_new[a] < 0.0 || g[a] < 0.0) : (v_new[a] > 0.0 || g[a] > 0.0);
+        if (into) {
+          EXPECT_NEAR(normal_velocity, 0.0, s * v_new.norm()) << "face " << face << " of axis " << a;
+        } else if (std::abs(x[a] - face) < p.grid.spacing()[a]) {  // the particle's stencil covers the face
+          EXPECT_NEAR(normal_velocity, v_new[a], s * v_new.norm()) << "face " << face << " of axis " << a;
+        }
       }
   }
 }
 
 // The MUSL remap (eq. 13) of one particle gives v̄_I = v_p on every DOF it
-// touches, except the wall-normal components on wall DOFs, which are zero;
+// touches, except the wall-normal components into a wall (the particle moves
+// into it, so step 4 holds those DOFs in contact), which are zero;
 // the strain rate of that field is then zero away from the walls — unless a
 // DOF of the particle's stencil has no mass but a non-zero gradient. That
 // happens only where a basis function starts with a kink (S = 0, S' ≠ 0):
 // for q = 1 on any grid line (classic MPM's cell-boundary singularity), and
 // for every q on a wall face (the clamped end knot), which a lone particle
 // cannot avoid.
-TYPED_TEST(SingleParticleTransfer, RemapReturnsTheParticleVelocityExceptOnWallNormals) {
+TYPED_TEST(SingleParticleTransfer, RemapReturnsTheParticleVelocityExceptIntoTheWalls) {
   constexpr int D = TypeParam::dim, Q = TypeParam::order;
   const Vec<D> v = test_velocity<D>();
   for (const auto& [where, x] : test_positions<D>()) {
     SCOPED_TRACE(where);
     OneParticle<D, Q> p(x, v);
     p.p2g();
+    update_grid(1.0e-3, 0.0, p.walls, p.grid);  // the walls' contact of step 4, which the remap follows
     remap_velocity(p.particles, p.weights, p.schedule, 0.0, p.walls, p.grid);
     bool touches_wall = false, massless_gradient = false;
     for_each_stencil_dof(p.grid, p.weights[0], [&](DofIndex I, double, const Vec<D>& grad_S_Ip) {
@@ -283,8 +324,8 @@ TYPED_TEST(SingleParticleTransfer, RemapReturnsTheParticleVelocityExceptOnWallNo
     for (DofIndex I = 0; I < p.grid.n_dofs(); ++I) {
       if (!(p.grid.m_I(I) > 0.0)) continue;
       for (int a = 0; a < D; ++a) {
-        touches_wall = touches_wall || p.on_wall(I, a);
-        EXPECT_NEAR(p.grid.v_bar_I(I)[a], p.on_wall(I, a) ? 0.0 : v[a], 4 * tol::eps * std::abs(v[a]))
+        touches_wall = touches_wall || p.into_wall(I, a, v[a]);
+        EXPECT_NEAR(p.grid.v_bar_I(I)[a], p.into_wall(I, a, v[a]) ? 0.0 : v[a], 4 * tol::eps * std::abs(v[a]))
             << "DOF " << I << ", axis " << a;
       }
     }

@@ -37,21 +37,22 @@ class Runs {
   }
 };
 
-/// Tolerance checks that this solver misses: findings (issue 4 note, the report's tolerance
+/// Tolerance checks that this solver misses: findings (issue 15 note, the report's tolerance
 /// table), not failures to hide. Each is asserted strictly the other way round, so that a
 /// change that meets the bound fails here and the entry, the note and the report are updated.
-/// Measured at Δ = 0.02 m (2026-12-16): front RMS q2 0.112, q3 0.141; arrival q3 −0.137 T*.
-/// (q = 3 H4 pre-reflection RMS was 0.071 with numerics.mass_threshold = 1e-9: small-mass DOFs
-/// sped up the reflected bore; with the default 1e-4 it is 0.018 and the check passes.)
-/// Why: a front one particle thick runs ahead on the free-slip bed from T* ≈ 1 (late mean
-/// ΔL* +0.14 at q2), which a bed with friction does not do; c = 200 m/s changes L* by < 0.003
-/// and the q = 3 Gauss placement of the wall-quadrature fix makes the front faster still.
+/// Measured at Δ = 0.02 m with SPEC §2.4's boundary model (gate on the particle extent,
+/// separable walls; 2026-12-18): arrival error q2 +0.168 T*, q3 +0.130 T*. Why: the front
+/// reaches the last cell (x = 1.59 m) at T* 2.585 (q2; experiment's arrival 2.591), but the
+/// wall's contact impulse acts on that whole cell (the support of the wall DOF) and slows the tip,
+/// which touches the wall (centre at L − Δp/2) only at T* 2.76; with the side walls and the bed
+/// holding (separable ceiling only) the same tip reaches the wall at T* 2.58. (The front RMS,
+/// a known finding with the first revision's gate at particle centres, 0.112 and 0.141, is
+/// 0.054 and 0.059 with the gate on the extent, and is a plain bound now.)
 struct KnownFinding {
   std::string check;
   int order;
 };
-const std::vector<KnownFinding> known_findings = {
-    {"front_rms", 2}, {"front_rms", 3}, {"front_arrival", 3}};
+const std::vector<KnownFinding> known_findings = {{"front_arrival", 2}, {"front_arrival", 3}};
 
 bool is_known_finding(const std::string& check, int order) {
   for (const auto& f : known_findings)

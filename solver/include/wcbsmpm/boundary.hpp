@@ -11,54 +11,174 @@
 
 namespace wcbsmpm {
 
-/// Free-slip walls on every face of the box (paper step 6). With an open
-/// knot vector only the first and last DOF of an axis have a basis function
-/// that is non-zero on the wall, so zeroing the wall-normal component there
-/// makes the interpolated normal velocity vanish on the wall exactly.
+/// How a wall acts on the wall-normal motion of its DOFs (case key walls.contact).
+enum class WallContact {
+  /// SPEC §2.4 revised (the default): a wall stops motion into it and never
+  /// holds fluid that moves away from it.
+  separable,
+  /// The first revision: the normal velocity and acceleration of a wall DOF
+  /// are zeroed in both directions (a particle that reaches the ceiling stays
+  /// on it). Kept for the sensitivity study.
+  holding,
+};
+
+/// How the walls act, per pair of faces (case keys walls.contact and walls.contact_z).
+struct WallContacts {
+  WallContact x_and_y = WallContact::separable;  ///< the faces normal to x and to y
+  /// The faces normal to z (3D). Holding by default: in the paper's 3D set-up,
+  /// one cell thick, they stand for the symmetry planes of a 2D flow (SPEC
+  /// §3.1: it must agree with the 2D run), where v_z = 0 holds both ways.
+  /// Separable there, a slab in tension (P < 0) leaves both z walls and is no
+  /// longer the 2D flow (measured: the smoke test's 3D/2D gap grew to 2e-4).
+  WallContact z = WallContact::holding;
+};
+
+/// Free-slip walls on every face of the box (paper step 4 and the remap of
+/// step 6). With an open knot vector only the first and last DOF of an axis
+/// have a basis function that is non-zero on the wall, so the wall-normal
+/// component there is the interpolated normal velocity on the wall itself.
 template <int Dim>
 class SlipWalls {
  public:
-  explicit SlipWalls(const Grid<Dim>& grid);
+  explicit SlipWalls(const Grid<Dim>& grid, WallContacts contacts = {});
 
-  /// Zero the wall-normal component of a DOF field (velocity or acceleration).
-  /// offset: where the vector starts in a field of DOF records.
+  /// How the walls normal to axis a act.
+  WallContact contact(int a) const { return contact_[static_cast<std::size_t>(a)]; }
+
+  /// Step 4 on the wall DOFs of `box` (all DOFs by default), after
+  /// v_I^{k+1} = v_I + Δt a_I: field[I] holds a_I at a_offset and v_I^{k+1}
+  /// at v_offset (the free values, as if there were no wall).
+  ///
+  /// Separable: a wall DOF is in contact this step while the fluid moves into
+  /// the wall or is pushed into it (the normal v_I^{k+1} or a_I points into
+  /// the wall); it is released only when both point away, i.e. when holding
+  /// it would take a wall that pulls. In contact, the wall's reaction stops
+  /// it: the normal v_I^{k+1} becomes 0 and a_I the acceleration that does
+  /// so, a_I − v_I^{k+1}/Δt, so that v^{k+1} = v + Δt a still holds and step
+  /// 5 (FLIP) gives the particles the contact impulse. Why both signs decide
+  /// (measured, 2D dam break, q = 2 and 3, Δ = 0.02 m): on the velocity
+  /// alone, a DOF is released whenever its noisy mass-averaged velocity
+  /// points away; the film that runs up the right wall, pressed against it,
+  /// then peels off, and the reflected bore reached H4 at T* 5.2 and 4.1
+  /// (pre-reflection RMS 0.27 and 0.38; with the force also deciding: 5.7,
+  /// 5.6 and 0.015, 0.016; the experiment: 6.1). Why the impulse: with
+  /// a_I = 0 in contact (the first revision's rule) a particle keeps its
+  /// velocity into a wall, and one that reached the ceiling would never fall
+  /// back. Motion away from the wall, not pushed into it, is left free.
+  ///
+  /// Holding (the first revision): both normal components are zeroed,
+  /// whatever their sign.
   template <class Record>
-  void apply(std::vector<Record>& field, int offset = 0) const {
-    apply(field, offset, all_);
+  void stop_motion_into_walls(std::vector<Record>& field, int a_offset, int v_offset, double dt,
+                              const DofBox<Dim>& box) const {
+    for_each_wall_dof(box, [&](DofIndex I, int a, double inward) {
+      Record& r = field[I];
+      if (contact(a) == WallContact::holding) {
+        r[a_offset + a] = 0.0;
+        r[v_offset + a] = 0.0;
+      } else if (inward * r[v_offset + a] < 0.0 || inward * r[a_offset + a] < 0.0) {
+        r[a_offset + a] -= r[v_offset + a] / dt;
+        r[v_offset + a] = 0.0;
+      }
+    });
+  }
+  template <class Record>
+  void stop_motion_into_walls(std::vector<Record>& field, int a_offset, int v_offset, double dt) const {
+    stop_motion_into_walls(field, a_offset, v_offset, dt, all_);
   }
 
-  /// The same on the DOFs of a box only (Grid::for_each_dof): a thread
-  /// applies the walls to the DOFs it has just updated, with no barrier
-  /// between.
-  template <class Record>
-  void apply(std::vector<Record>& field, int offset, const DofBox<Dim>& box) const {
+  /// Step 6 on the wall DOFs of `box`: the remapped velocity v̄_I
+  /// (v_bar[I] at v_bar_offset) of a DOF that step 4 held in contact (its
+  /// normal v_I^{k+1}, motion[I] at v_offset, is then 0) has no normal
+  /// component; a DOF that step 4 released keeps it unless it points into
+  /// the wall. Holding: zero whatever its sign. The contact is
+  /// decided once a step, by the momentum update: deciding it again on v̄_I
+  /// alone lets the acoustic noise of a column at rest release the bed every
+  /// other step, and the strain rate of those one-sided releases decompressed
+  /// the bottom of the at-rest column by 10 % in 0.5 s (q = 2, Δ = 0.02 m).
+  template <class Record, class MotionRecord>
+  void stop_remapped_velocity(std::vector<Record>& v_bar, int v_bar_offset, const std::vector<MotionRecord>& motion,
+                              int v_offset, const DofBox<Dim>& box) const {
+    for_each_wall_dof(box, [&](DofIndex I, int a, double inward) {
+      double& v = v_bar[I][v_bar_offset + a];
+      const bool separated = contact(a) == WallContact::separable && inward * motion[I][v_offset + a] > 0.0;
+      if (!separated || inward * v < 0.0) v = 0.0;
+    });
+  }
+  template <class Record, class MotionRecord>
+  void stop_remapped_velocity(std::vector<Record>& v_bar, int v_bar_offset, const std::vector<MotionRecord>& motion,
+                              int v_offset) const {
+    stop_remapped_velocity(v_bar, v_bar_offset, motion, v_offset, all_);
+  }
+
+  /// After step 5: a particle whose update took its centre across a wall is
+  /// put back on the wall and loses its velocity into it. The DOF conditions
+  /// make the normal velocity vanish on the wall, so a centre approaches a
+  /// wall but reaches it only by rounding (one ulp through the ceiling ended
+  /// a q = 3 dam break); a particle exactly on the wall is inside the box.
+  /// Returns true if it acted.
+  bool keep_inside(Vec<Dim>& x, Vec<Dim>& v) const {
+    bool acted = false;
+    for (int a = 0; a < Dim; ++a) {
+      if (x[a] < 0.0) {
+        x[a] = 0.0;
+        v[a] = std::max(v[a], 0.0);
+        acted = true;
+      } else if (x[a] > size_[a]) {
+        x[a] = size_[a];
+        v[a] = std::min(v[a], 0.0);
+        acted = true;
+      }
+    }
+    return acted;
+  }
+
+ private:
+  // f(I, axis, inward) for every DOF of `box` on a wall: inward = +1 on the
+  // wall at 0 of the axis, −1 on the wall at L (the inward normal's sign).
+  template <class F>
+  void for_each_wall_dof(const DofBox<Dim>& box, F&& f) const {
     for (int a = 0; a < Dim; ++a) {
       const std::size_t last = all_.range[static_cast<std::size_t>(a)].end - 1;
       for (const std::size_t wall : {std::size_t{0}, last}) {
         DofBox<Dim> on_wall = box;  // the box's DOFs of index `wall` along a
         IndexBlock& r = on_wall.range[static_cast<std::size_t>(a)];
         r = {std::max(r.begin, wall), std::min(r.end, wall + 1)};
-        for_each_dof_in_box(on_wall, stride_, [&](DofIndex I) { field[I][offset + a] = 0.0; });
+        const double inward = wall == 0 ? 1.0 : -1.0;
+        for_each_dof_in_box(on_wall, stride_, [&](DofIndex I) { f(I, a, inward); });
       }
     }
   }
 
- private:
   std::array<std::size_t, Dim> stride_;
   DofBox<Dim> all_;  // of the DOFs, those of index 0 and n − 1 along an axis are on its walls
+  Vec<Dim> size_;
+  std::array<WallContact, Dim> contact_;  // per axis
+};
+
+/// Where the gate plate meets a particle (case key gate.contact).
+enum class GateContact {
+  /// SPEC §2.4 (the default): a particle is a volume; the plate stops it when
+  /// its extent along x, centre ± its half width, meets the plate.
+  extent,
+  /// The plate stops a particle's centre (the first revision; the column's
+  /// last particles then creep half a spacing into the plate before it lifts).
+  centre,
 };
 
 /// A thin vertical plate at x = position that rises at `speed` from t = 0,
-/// its bottom edge at y = speed·t (axis 1 is vertical). While a particle is
-/// above the bottom edge it cannot cross the plate: a particle whose update
-/// would take it across is put back on the plate and its x-velocity towards
-/// the plate is removed (a particle–plate contact; the remap then carries the
-/// stopped velocity to the grid, so the fluid behind the plate compresses
-/// and pushes back). speed = 0 is the instantaneous removal.
+/// its bottom edge at y = speed·t (axis 1 is vertical). While a particle's
+/// centre is above the bottom edge it cannot cross the plate: a particle
+/// whose update would take its extent across is put back in contact with the
+/// plate and its x-velocity towards the plate is removed (a particle–plate
+/// contact; the remap then carries the stopped velocity to the grid, so the
+/// fluid behind the plate compresses and pushes back). speed = 0 is the
+/// instantaneous removal.
 struct Gate {
   double position = 0.0;  ///< x of the plate (m)
   double speed = 0.0;     ///< lifting speed (m/s); 0 = removed at t = 0
   bool present = false;   ///< no gate at all when false
+  GateContact contact = GateContact::extent;
 
   /// Height (m) of the bottom edge at time t.
   double bottom(double t) const { return speed * t; }
@@ -66,18 +186,21 @@ struct Gate {
   /// Whether the plate blocks a particle at height y at time t.
   bool blocks(double y, double t) const { return present && speed > 0.0 && y > bottom(t); }
 
-  /// Enforce the contact for a particle that moved from x_old to x (x, v
-  /// are the updated position and velocity). Returns true if it acted.
+  /// Enforce the contact for a particle of half width half_width (m, along x)
+  /// whose centre moved from x_old to x (x, v are the updated position and
+  /// velocity). The side is that of the centre before the update. Returns
+  /// true if it acted.
   template <int Dim>
-  bool enforce(double x_old, Vec<Dim>& x, Vec<Dim>& v, double t) const {
+  bool enforce(double x_old, double half_width, Vec<Dim>& x, Vec<Dim>& v, double t) const {
     if (!blocks(x[1], t)) return false;
-    if (x_old <= position && x[0] > position) {
-      x[0] = position;
+    const double reach = contact == GateContact::extent ? half_width : 0.0;
+    if (x_old <= position && x[0] + reach > position) {
+      x[0] = position - reach;
       if (v[0] > 0.0) v[0] = 0.0;
       return true;
     }
-    if (x_old >= position && x[0] < position) {
-      x[0] = position;
+    if (x_old >= position && x[0] - reach < position) {
+      x[0] = position + reach;
       if (v[0] < 0.0) v[0] = 0.0;
       return true;
     }

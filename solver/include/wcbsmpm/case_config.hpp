@@ -63,6 +63,9 @@ struct CaseConfig {
   bool has_gate = false;
   double gate_x_m = 0.0;
   double gate_speed_m_per_s = 0.0;
+  bool gate_contact_at_centre = false;  ///< gate.contact = "centre" (default "extent", SPEC §2.4)
+  bool walls_holding = false;           ///< walls.contact = "holding" (default "separable", SPEC §2.4)
+  bool walls_z_holding = true;          ///< walls.contact_z = "holding" (the default) or "separable"
   double end_time_s = 0.0;
   std::optional<double> time_step_s;  ///< fixed Δt, or
   std::optional<double> cfl;          ///< CFL number C of Δt = C Δ/(c + |v|max)

@@ -20,15 +20,20 @@ struct Particles {
   std::vector<double> V_p;        ///< volume (m³)
   std::vector<double> pressure_p; ///< Tait pressure P_p (Pa)
   std::vector<Mat<Dim>> sigma_p;  ///< Cauchy stress (Pa)
+  /// Half the particle's extent along x at creation (m): half its share of
+  /// the block's lattice (cell/ppc, or its Gauss weight's share of the cell).
+  /// The gate plate stops a particle's extent, not its centre (SPEC §2.4).
+  std::vector<double> half_width_p;
   /// Index at creation. The stepper reorders the particles for memory
   /// locality (sort_by); outputs and messages name a particle by its id.
   std::vector<std::size_t> id_p;
 
   std::size_t n_particles() const { return x_p.size(); }
 
-  /// Append one particle at rest-frame position x with the given state; its
-  /// stress is the isotropic −P of the given pressure.
-  void add(const Vec<Dim>& x, const Vec<Dim>& v, double mass, double density, double pressure) {
+  /// Append one particle at rest-frame position x with the given state and
+  /// half width along x (m); its stress is the isotropic −P of the given pressure.
+  void add(const Vec<Dim>& x, const Vec<Dim>& v, double mass, double density, double pressure,
+           double half_width = 0.0) {
     x_p.push_back(x);
     X_p.push_back(x);
     v_p.push_back(v);
@@ -37,6 +42,7 @@ struct Particles {
     V_p.push_back(mass / density);
     pressure_p.push_back(pressure);
     sigma_p.push_back(-pressure * Mat<Dim>::Identity());
+    half_width_p.push_back(half_width);
     id_p.push_back(id_p.size());
   }
 
@@ -67,6 +73,7 @@ struct Particles {
     permute(V_p, order, buffers.scalars);
     permute(pressure_p, order, buffers.scalars);
     permute(sigma_p, order, buffers.matrices);
+    permute(half_width_p, order, buffers.scalars);
     permute(id_p, order, buffers.indices);
   }
 

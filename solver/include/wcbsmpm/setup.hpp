@@ -23,6 +23,7 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
 
 WeaklyCompressibleFluid make_fluid(const CaseConfig& config);
 Gate make_gate(const CaseConfig& config);
+WallContacts make_wall_contacts(const CaseConfig& config);
 
 template <int Dim>
 Vec<Dim> make_vector(const std::vector<double>& values) {

@@ -37,9 +37,10 @@ template <int Dim, int Order, class Fluid = WeaklyCompressibleFluid>
 class Stepper {
  public:
   /// relative_mass_threshold: DOFs with m_I below this fraction of the
-  /// smallest particle mass are empty.
+  /// smallest particle mass are empty. walls: how the walls act (SPEC §2.4).
   Stepper(Grid<Dim> grid, Particles<Dim> particles, Fluid fluid, Vec<Dim> gravity, Gate gate,
-          double relative_mass_threshold, StepChecks checks = {})
+          double relative_mass_threshold, StepChecks checks = {},
+          WallContacts walls = {})
       : grid_(std::move(grid)),
         particles_(std::move(particles)),
         fluid_(fluid),
@@ -47,7 +48,7 @@ class Stepper {
         gate_(gate),
         checks_(checks),
         basis_(grid_.knot_vectors()),
-        walls_(grid_),
+        walls_(grid_, walls),
         schedule_(grid_, Order),
         weights_(particles_.n_particles()) {
     double m_min = std::numeric_limits<double>::infinity();
@@ -81,6 +82,7 @@ class Stepper {
   const Grid<Dim>& grid() const { return grid_; }
   const Fluid& fluid() const { return fluid_; }
   const Gate& gate() const { return gate_; }
+  const SlipWalls<Dim>& walls() const { return walls_; }
   const TensorBasis<Dim, Order>& basis() const { return basis_; }
   double mass_threshold() const { return mass_threshold_; }
   /// Set after a step whose state is not sane; the state is kept as it is.

@@ -105,10 +105,11 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
 }
 
 /// Step 3–4: v_I = mv_I/m_I, a_I = (f_int_I + m_I b)/m_I (eqs. 8–9),
-/// v_I^{k+1} = v_I + a_I Δt (eq. 10), then the slip walls on a_I and
-/// v_I^{k+1}. DOFs lighter than mass_threshold (kg) are empty: zero velocity
-/// and acceleration. Each thread of a region updates the DOFs of its `box`
-/// (StripSchedule::grid_box), then the walls on them; one barrier.
+/// v_I^{k+1} = v_I + a_I Δt (eq. 10), then the slip walls stop the motion
+/// into them (SlipWalls::stop_motion_into_walls). DOFs lighter than
+/// mass_threshold (kg) are empty: zero velocity and acceleration. Each thread
+/// of a region updates the DOFs of its `box` (StripSchedule::grid_box), then
+/// the walls on them; one barrier.
 template <int Dim>
 void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
                  const DofBox<Dim>& box) {
@@ -124,8 +125,7 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
       v_I.setZero();
     }
   });
-  walls.apply(grid.a_v_I, 0, box);
-  walls.apply(grid.a_v_I, Grid<Dim>::padded, box);
+  walls.stop_motion_into_walls(grid.a_v_I, 0, Grid<Dim>::padded, dt, box);
 #pragma omp barrier
 }
 
@@ -141,11 +141,10 @@ void update_grid(double dt, double mass_threshold, const SlipWalls<Dim>& walls, 
   update_grid(dt, mass_threshold, Vec<Dim>::Zero().eval(), walls, grid);
 }
 
-/// Step 5 for particle p (eqs. 11–12, FLIP): v_p += Δt Σ S_Ip a_I,
-/// x_p += Δt Σ S_Ip v_I^{k+1}, then the gate contact at the new time t_new.
+/// Eqs. 11–12 for particle p (FLIP): v_p += Δt Σ S_Ip a_I, x_p += Δt Σ S_Ip v_I^{k+1}.
 template <int Dim, int Order>
-inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt, const Gate& gate,
-                             double t_new, Particles<Dim>& particles, std::size_t p) {
+inline void interpolate_grid_motion(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt,
+                                    Particles<Dim>& particles, std::size_t p) {
   using Motion = typename Grid<Dim>::Motion;
   Motion a_v_p = Motion::Zero();  // [Σ S_Ip a_I, Σ S_Ip v_I^{k+1}]
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
@@ -153,22 +152,40 @@ inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, O
     for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * grid.a_v_I[I_row + static_cast<std::size_t>(a)];
     a_v_p += S_t * a_v_row;
   });
-  const double x_old = particles.x_p[p][0];
   particles.v_p[p] += dt * a_v_p.template head<Dim>();
   particles.x_p[p] += dt * a_v_p.template segment<Dim>(Grid<Dim>::padded);
-  gate.enforce(x_old, particles.x_p[p], particles.v_p[p], t_new);
+}
+
+/// Step 5 for particle p: eqs. 11–12, then the gate contact at the new time
+/// t_new (Gate::enforce) and the walls' (SlipWalls::keep_inside).
+template <int Dim, int Order>
+inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt, const Gate& gate,
+                             double t_new, const SlipWalls<Dim>& walls, Particles<Dim>& particles, std::size_t p) {
+  const double x_old = particles.x_p[p][0];
+  interpolate_grid_motion(grid, w, dt, particles, p);
+  gate.enforce(x_old, particles.half_width_p[p], particles.x_p[p], particles.v_p[p], t_new);
+  walls.keep_inside(particles.x_p[p], particles.v_p[p]);
 }
 
 /// Step 5 for every particle.
 template <int Dim, int Order>
 void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
-                       const Gate& gate, double t_new, Particles<Dim>& particles) {
+                       const Gate& gate, double t_new, const SlipWalls<Dim>& walls, Particles<Dim>& particles) {
   const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
 #pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto p = static_cast<std::size_t>(i);
-    grid_to_particle(grid, weights[p], dt, gate, t_new, particles, p);
+    grid_to_particle(grid, weights[p], dt, gate, t_new, walls, particles, p);
   }
+}
+
+/// Eqs. 11–12 alone for every particle (no gate, no wall contact).
+template <int Dim, int Order>
+void grid_to_particles(const Grid<Dim>& grid, const std::vector<ParticleWeights<Dim, Order>>& weights, double dt,
+                       Particles<Dim>& particles) {
+  const auto n = static_cast<std::ptrdiff_t>(particles.n_particles());
+#pragma omp for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) interpolate_grid_motion(grid, weights[static_cast<std::size_t>(i)], dt, particles, static_cast<std::size_t>(i));
 }
 
 /// Step 6, the scatter of particle p (numerator of eq. 13): mv̄_I += S_Ip m_p v_p^{k+1}, with the weights of x_p^k.
@@ -185,7 +202,8 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
 }
 
 /// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on
-/// v̄_I; each thread the DOFs of its box, as in update_grid().
+/// v̄_I (SlipWalls::stop_remapped_velocity: the contact step 4 decided); each
+/// thread the DOFs of its box, as in update_grid().
 template <int Dim>
 void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid, const DofBox<Dim>& box) {
   grid.for_each_dof(box, [&](DofIndex I) {
@@ -195,7 +213,7 @@ void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& wall
     else
       grid.v_bar_padded_I[I].setZero();
   });
-  walls.apply(grid.v_bar_padded_I, 0, box);
+  walls.stop_remapped_velocity(grid.v_bar_padded_I, 0, grid.a_v_I, Grid<Dim>::padded, box);
 #pragma omp barrier
 }
 
@@ -220,7 +238,7 @@ void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>&
                                  double dt, const Gate& gate, double t_new, double mass_threshold,
                                  const SlipWalls<Dim>& walls, Particles<Dim>& particles, Grid<Dim>& grid) {
   schedule.for_each_particle([&](std::size_t p) {
-    grid_to_particle(grid, weights[p], dt, gate, t_new, particles, p);
+    grid_to_particle(grid, weights[p], dt, gate, t_new, walls, particles, p);
     scatter_remapped_momentum(particles, weights[p], p, grid);
   });
   remapped_velocity_on_grid(mass_threshold, walls, grid, schedule.grid_box(grid));
