@@ -40,7 +40,7 @@ const std::vector<KeySpec>& case_keys() {
       {"gate.contact", "string", "-", "\"extent\"", "\"extent\" or \"centre\"",
        "where the plate stops a particle above its bottom edge: at its extent, centre ± half its width along x (its share of the block lattice: cell/ppc, or its Gauss weight's share; SPEC §2.4), or at its centre (the first revision: the column's last particles creep half a spacing into the plate before it lifts)"},
       {"walls.contact", "string", "-", "\"separable\"", "\"separable\" or \"holding\"",
-       "free-slip walls normal to x and y: separable holds a wall DOF while the fluid moves or is pushed into the wall and releases it when both its velocity and acceleration point away (SPEC §2.4 revised: a splash falls back from the ceiling); holding zeroes the wall DOFs' normal velocity and acceleration both ways (the first revision: fluid that reaches the ceiling stays on it)"},
+       "free-slip walls normal to x and y: separable acts on a wall DOF once a particle's extent in its support meets the wall, holds it while the fluid moves or is pushed into the wall and releases it when both its velocity and acceleration point away (SPEC §2.4 revised: a splash falls back from the ceiling); holding zeroes the wall DOFs' normal velocity and acceleration both ways (the first revision: fluid that reaches the ceiling stays on it)"},
       {"walls.contact_z", "string", "-", "\"holding\"", "\"holding\" or \"separable\"",
        "the walls normal to z (3D), as walls.contact; holding by default: the paper's one-cell-thick slab stands for a 2D flow, whose symmetry planes hold v_z = 0 both ways"},
       {"time.end", "float", "s", "required", "> 0", "end time"},

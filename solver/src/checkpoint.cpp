@@ -12,7 +12,7 @@
 namespace wcbsmpm {
 namespace {
 
-constexpr char magic[] = "WCBSMPM-CHECKPOINT 3\n";  // 2: particle ids (the particles are reordered); 3: half widths (gate contact)
+constexpr char magic[] = "WCBSMPM-CHECKPOINT 3\n";  // 2: particle ids (the particles are reordered); 3: half sizes (gate and wall contact)
 
 class Writer {
  public:
@@ -132,7 +132,7 @@ void write_checkpoint(const std::filesystem::path& path, const RunProgress& prog
   w.array(particles.V_p);
   w.array(particles.pressure_p);
   w.array(particles.sigma_p);
-  w.array(particles.half_width_p);
+  w.array(particles.half_size_p);
   w.array(particles.id_p);
   write_file_atomically(path, w.bytes());
 }
@@ -156,11 +156,11 @@ Particles<Dim> read_checkpoint_particles(const std::filesystem::path& path) {
   p.V_p = r.array<double>();
   p.pressure_p = r.array<double>();
   p.sigma_p = r.array<Mat<Dim>>();
-  p.half_width_p = r.array<double>();
+  p.half_size_p = r.array<Vec<Dim>>();
   p.id_p = r.array<std::size_t>();
   const std::size_t n = p.x_p.size();
   if (p.X_p.size() != n || p.v_p.size() != n || p.m_p.size() != n || p.rho_p.size() != n || p.V_p.size() != n ||
-      p.pressure_p.size() != n || p.sigma_p.size() != n || p.half_width_p.size() != n || p.id_p.size() != n)
+      p.pressure_p.size() != n || p.sigma_p.size() != n || p.half_size_p.size() != n || p.id_p.size() != n)
     throw std::runtime_error(fmt::format("{}: inconsistent particle arrays in checkpoint", path.string()));
   std::vector<bool> seen(n, false);
   for (const std::size_t id : p.id_p) {

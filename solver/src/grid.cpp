@@ -29,6 +29,7 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
     stride_[i] = n;
     n *= static_cast<std::size_t>(n_dofs_[i]);
   }
+  faces_touched_I.assign(n, 0);
   sums_I.assign(n, Sums::Zero());
   a_v_I.assign(n, Motion::Zero());
   mv_bar_padded_I.assign(n, Padded::Zero());
@@ -48,6 +49,7 @@ void Grid<Dim>::clear(const DofBox<Dim>& box) {
   for_each_dof(box, [&](DofIndex I) {
     sums_I[I].setZero();
     mv_bar_padded_I[I].setZero();
+    faces_touched_I[I] = 0;
   });
 }
 

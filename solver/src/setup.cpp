@@ -104,13 +104,14 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
     }
     const Vec<Dim> v0 = make_vector<Dim>(block.velocity_m_per_s);
     for (std::size_t k = 0; k < total; ++k) {
-      Vec<Dim> x;
+      Vec<Dim> x, half_size;
       double volume = 1.0;
       std::size_t rest = k;
       for (int a = 0; a < Dim; ++a) {
         const auto i = static_cast<std::size_t>(a);
         const std::size_t j = rest % axes[i].x.size();
         x[a] = axes[i].x[j];
+        half_size[a] = 0.5 * axes[i].length[j];
         volume *= axes[i].length[j];
         rest /= axes[i].x.size();
       }
@@ -120,7 +121,7 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
       Vec<Dim> v = v0;
       const int axis = config.sine_velocity_axis;
       v[axis] += config.sine_velocity_amplitude_m_per_s * std::sin(M_PI * x[axis] / grid.size()[axis]);
-      particles.add(x, v, density * volume, density, pressure, 0.5 * axes[0].length[k % axes[0].x.size()]);
+      particles.add(x, v, density * volume, density, pressure, half_size);
     }
   }
   return particles;

@@ -116,7 +116,9 @@ struct OneParticle {
   /// A particle of mass m (kg) and volume V (m³) at x with velocity v and stress sigma (Pa).
   OneParticle(const Vec<Dim>& x, const Vec<Dim>& v, const Mat<Dim>& sigma = Mat<Dim>::Zero(), double m = 0.5,
               double V = 5e-4) {
-    particles.add(x, v, m, m / V, 0.0);
+    // Half a particle extent of one cell: whenever the particle is in a wall DOF's support (the cell next to the
+    // wall) its extent meets that wall, so that the walls' contact rule acts as soon as a wall DOF has mass.
+    particles.add(x, v, m, m / V, 0.0, grid.spacing());
     particles.sigma_p[0] = sigma;
     weights.resize(1);
     compute_weights(basis, particles, weights);
@@ -152,6 +154,14 @@ struct OneParticle {
   bool on_wall(DofIndex I, int a) const {
     const int i = dof_indices(I)[static_cast<std::size_t>(a)];
     return i == 0 || i == grid.n_dofs(a) - 1;
+  }
+
+  /// The faces_touched() bit of the wall normal to axis a that DOF I is on (0 off the walls).
+  std::uint8_t wall_face(DofIndex I, int a) const {
+    const int i = dof_indices(I)[static_cast<std::size_t>(a)];
+    if (i == 0) return static_cast<std::uint8_t>(1u << (2 * a));
+    if (i == grid.n_dofs(a) - 1) return static_cast<std::uint8_t>(1u << (2 * a + 1));
+    return 0;
   }
 
   /// Whether a component u along axis a of DOF I points into the wall DOF I

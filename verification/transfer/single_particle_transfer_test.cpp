@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 namespace wcbsmpm::verification {
@@ -194,9 +195,10 @@ TYPED_TEST(SingleParticleTransfer, InternalForcesSumToZeroAndTheirGrevilleMoment
 }
 
 // The walls (SPEC §2.4) on random DOF fields. Step 4, separable: a wall DOF
-// whose v_I^{k+1} or a_I points into its wall is in contact and gets v_n = 0
-// and a_n − v_n/Δt (so that v^{k+1} = v + Δt a still holds), one whose both
-// point away keeps them; holding: both 0. Step 6: v̄_n = 0 on a DOF in contact; a DOF that separated keeps v̄_n
+// that fluid touches and whose v_I^{k+1} or a_I points into its wall is in
+// contact and gets v_n = 0 and a_n − v_n/Δt (so that v^{k+1} = v + Δt a still
+// holds); one whose both point away, or that no fluid touches, keeps them;
+// holding: both 0, touched or not. Step 6: v̄_n = 0 on a DOF in contact; a DOF that separated keeps v̄_n
 // unless it points into the wall. Every other number stays bit-identical.
 TYPED_TEST(SingleParticleTransfer, WallsStopExactlyTheNormalMotionIntoThem) {
   constexpr int D = TypeParam::dim, Q = TypeParam::order;
@@ -207,40 +209,47 @@ TYPED_TEST(SingleParticleTransfer, WallsStopExactlyTheNormalMotionIntoThem) {
   using Motion = Eigen::Matrix<double, 2 * D, 1>;  // [a_I, v_I^{k+1}]
   std::vector<Motion> motion(p.grid.n_dofs());
   std::vector<Vec<D>> v_bar(p.grid.n_dofs());
-  for (DofIndex I = 0; I < motion.size(); ++I)
+  std::vector<std::uint8_t> touched(p.grid.n_dofs());  // random faces touched by fluid
+  std::uniform_int_distribution<int> faces(0, (1 << (2 * D)) - 1);
+  for (DofIndex I = 0; I < motion.size(); ++I) {
+    touched[I] = static_cast<std::uint8_t>(faces(rng));
     for (int a = 0; a < D; ++a) {
       motion[I][a] = u(rng) / dt;
       motion[I][D + a] = u(rng);
       v_bar[I][a] = u(rng);
     }
+  }
   auto separable = motion, holding = motion;
   auto separable_bar = v_bar, holding_bar = v_bar;
   const SlipWalls<D> holding_walls(p.grid, {WallContact::holding, WallContact::holding});
-  p.walls.stop_motion_into_walls(separable, 0, D, dt);
-  holding_walls.stop_motion_into_walls(holding, 0, D, dt);
-  p.walls.stop_remapped_velocity(separable_bar, 0, separable, D);
-  holding_walls.stop_remapped_velocity(holding_bar, 0, holding, D);
-  long in_contact = 0, separated = 0, separated_kept = 0;
+  p.walls.stop_motion_into_walls(separable, 0, D, dt, touched);
+  holding_walls.stop_motion_into_walls(holding, 0, D, dt, touched);
+  p.walls.stop_remapped_velocity(separable_bar, 0, separable, D, touched);
+  holding_walls.stop_remapped_velocity(holding_bar, 0, holding, D, touched);
+  long in_contact = 0, separated = 0, separated_kept = 0, untouched = 0;
   for (DofIndex I = 0; I < motion.size(); ++I)
     for (int a = 0; a < D; ++a) {
       SCOPED_TRACE("DOF " + std::to_string(I) + ", axis " + std::to_string(a));
       const double a_n = motion[I][a], v_n = motion[I][D + a];
-      const bool contact = p.into_wall(I, a, v_n) || p.into_wall(I, a, a_n), on_wall = p.on_wall(I, a);
+      const bool on_wall = p.on_wall(I, a), touches = (touched[I] & p.wall_face(I, a)) != 0;
+      const bool contact = touches && (p.into_wall(I, a, v_n) || p.into_wall(I, a, a_n));
       EXPECT_EQ(separable[I][D + a], contact ? 0.0 : v_n);
       EXPECT_EQ(separable[I][a], contact ? a_n - v_n / dt : a_n);
       EXPECT_EQ(holding[I][D + a], on_wall ? 0.0 : v_n);
       EXPECT_EQ(holding[I][a], on_wall ? 0.0 : a_n);
-      const bool keeps_v_bar = !on_wall || (!contact && !p.into_wall(I, a, v_bar[I][a]));
+      const bool keeps_v_bar = !on_wall || !touches || (!contact && !p.into_wall(I, a, v_bar[I][a]));
       EXPECT_EQ(separable_bar[I][a], keeps_v_bar ? v_bar[I][a] : 0.0);
       EXPECT_EQ(holding_bar[I][a], on_wall ? 0.0 : v_bar[I][a]);
       in_contact += contact;
       separated += on_wall && !contact;
-      separated_kept += on_wall && keeps_v_bar;
+      separated_kept += on_wall && touches && keeps_v_bar;
+      untouched += on_wall && !touches;
     }
   // The random fields exercise every branch.
   EXPECT_GT(in_contact, 0);
   EXPECT_GT(separated, 0);
   EXPECT_GT(separated_kept, 0);
+  EXPECT_GT(untouched, 0);
 }
 
 // Through the grid update (steps 3–4), a particle next to a wall: the walls it

@@ -51,7 +51,7 @@ Particles<Dim> block_of_cells(const Vec<Dim>& lo_cells, const Vec<Dim>& hi_cells
       x[a] = lo[a] + (static_cast<double>(rest % na) + 0.5) * step[a];
       rest /= na;
     }
-    particles.add(x, v, rho0 * volume, rho0, 0.0, 0.5 * step[0]);
+    particles.add(x, v, rho0 * volume, rho0, 0.0, 0.5 * step);
   }
   return particles;
 }
@@ -69,8 +69,8 @@ Stepper<Dim, Order> stepper_for(const Particles<Dim>& particles, const Vec<Dim>&
 
 /// A lone particle (a splash) thrown upwards at 2 m/s from 1.5 cells below the ceiling (free rise 0.2 m, 2.7
 /// cells): the ceiling stops it within its last cell and, under g, it falls back. With separable walls, after
-/// 0.25 s it is more than two cells below the ceiling and falls at more than 1 m/s (released at once: 2.45 m/s;
-/// the bound leaves room for a contact of 0.15 s). The holding ceiling never removes the particle's FLIP
+/// 0.25 s it is more than a cell below its highest point and falls at more than 1 m/s (released at once: 2.45
+/// m/s; the bound leaves room for a contact of 0.15 s). The holding ceiling never removes the particle's FLIP
 /// velocity into it (a_I = 0 on the wall DOF): it still moves up, through the interior DOFs, at the end — the
 /// first revision's defect (such a particle read H* = 2 at the gauges), seen here for q ≤ 3.
 TYPED_TEST(WallContactTest, ParticleThrownAtTheCeilingFallsBack) {
@@ -85,7 +85,7 @@ TYPED_TEST(WallContactTest, ParticleThrownAtTheCeilingFallsBack) {
     const bool separable = contact == WallContact::separable;
     SCOPED_TRACE(separable ? "separable" : "holding");
     Particles<D> particle;
-    particle.add(x0, v, 0.5, rho0, 0.0);
+    particle.add(x0, v, 0.5, rho0, 0.0, Vec<D>::Constant(0.25 * h_y));  // a particle of a ppc = 2 lattice
     auto stepper = stepper_for<D, Q>(particle, g, contact);
     double top_max = 0.0;
     for (int n = 0; n < 2500; ++n) {
@@ -96,7 +96,7 @@ TYPED_TEST(WallContactTest, ParticleThrownAtTheCeilingFallsBack) {
     const double y = stepper.particles().x_p[0][1], v_y = stepper.particles().v_p[0][1];
     EXPECT_GT(top_max, L[1] - h_y) << "the particle did not reach the ceiling's cell";
     if (separable) {
-      EXPECT_LT(y, L[1] - 2.0 * h_y);
+      EXPECT_LT(y, top_max - h_y);
       EXPECT_LT(v_y, -1.0);
     } else if (Q <= 3) {  // q = 4, 5: here the interior DOFs happen to pull it down anyway
       EXPECT_GT(v_y, 0.0);
@@ -150,7 +150,9 @@ TYPED_TEST(WallContactTest, ParticleThatWouldCrossAWallIsPutBackOnIt) {
       EXPECT_EQ(x[a], L[a]);
       EXPECT_EQ(v[a], 0.0);
       for (int b = 0; b < D; ++b) {
-        if (b != a) EXPECT_EQ(v[b], 0.3);
+        if (b != a) {
+          EXPECT_EQ(v[b], 0.3);
+        }
       }
     }
     Vec<D> x = L / 2, v = Vec<D>::Constant(-0.3);

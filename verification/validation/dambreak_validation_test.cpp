@@ -37,22 +37,19 @@ class Runs {
   }
 };
 
-/// Tolerance checks that this solver misses: findings (issue 15 note, the report's tolerance
+/// Tolerance checks that this solver misses: findings (the issue notes, the report's tolerance
 /// table), not failures to hide. Each is asserted strictly the other way round, so that a
 /// change that meets the bound fails here and the entry, the note and the report are updated.
-/// Measured at Δ = 0.02 m with SPEC §2.4's boundary model (gate on the particle extent,
-/// separable walls; 2026-12-18): arrival error q2 +0.168 T*, q3 +0.130 T*. Why: the front
-/// reaches the last cell (x = 1.59 m) at T* 2.585 (q2; experiment's arrival 2.591), but the
-/// wall's contact impulse acts on that whole cell (the support of the wall DOF) and slows the tip,
-/// which touches the wall (centre at L − Δp/2) only at T* 2.76; with the side walls and the bed
-/// holding (separable ceiling only) the same tip reaches the wall at T* 2.58. (The front RMS,
-/// a known finding with the first revision's gate at particle centres, 0.112 and 0.141, is
-/// 0.054 and 0.059 with the gate on the extent, and is a plain bound now.)
+/// None at Δ = 0.02 m with SPEC §2.4's boundary model (issue 15, 2026-12-18). Before it, with
+/// the gate stopping particle centres and holding walls: front RMS q2 0.112, q3 0.141 and
+/// arrival q3 −0.137 T* (now 0.054, 0.059 and −0.030); with separable walls acting before the
+/// fluid touched them: arrival q2 +0.168, q3 +0.130 T* (the contact impulse stopped the front in
+/// the wall DOF's support, a cell short of the wall).
 struct KnownFinding {
   std::string check;
   int order;
 };
-const std::vector<KnownFinding> known_findings = {{"front_arrival", 2}, {"front_arrival", 3}};
+const std::vector<KnownFinding> known_findings = {};
 
 bool is_known_finding(const std::string& check, int order) {
   for (const auto& f : known_findings)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace wcbsmpm {
@@ -33,6 +34,21 @@ struct WallContacts {
   WallContact z = WallContact::holding;
 };
 
+/// The faces of the box [0, size] that a particle's extent, x ± half_size,
+/// meets: bit 2a for the face x_a = 0, bit 2a + 1 for x_a = L_a. A particle
+/// laid against a wall (its centre half its spacing from it) meets it; the
+/// slack, 1e-9 of the box, absorbs the rounding of that centre.
+template <int Dim>
+std::uint8_t faces_touched(const Vec<Dim>& x, const Vec<Dim>& half_size, const Vec<Dim>& size) {
+  std::uint8_t bits = 0;
+  for (int a = 0; a < Dim; ++a) {
+    const double slack = 1.0e-9 * size[a];
+    if (x[a] - half_size[a] <= slack) bits |= static_cast<std::uint8_t>(1u << (2 * a));
+    if (x[a] + half_size[a] >= size[a] - slack) bits |= static_cast<std::uint8_t>(1u << (2 * a + 1));
+  }
+  return bits;
+}
+
 /// Free-slip walls on every face of the box (paper step 4 and the remap of
 /// step 6). With an open knot vector only the first and last DOF of an axis
 /// have a basis function that is non-zero on the wall, so the wall-normal
@@ -47,68 +63,78 @@ class SlipWalls {
 
   /// Step 4 on the wall DOFs of `box` (all DOFs by default), after
   /// v_I^{k+1} = v_I + Δt a_I: field[I] holds a_I at a_offset and v_I^{k+1}
-  /// at v_offset (the free values, as if there were no wall).
+  /// at v_offset (the free values, as if there were no wall); touched[I] the
+  /// faces that fluid in the DOF's support touches (Grid::faces_touched_I).
   ///
-  /// Separable: a wall DOF is in contact this step while the fluid moves into
-  /// the wall or is pushed into it (the normal v_I^{k+1} or a_I points into
-  /// the wall); it is released only when both point away, i.e. when holding
-  /// it would take a wall that pulls. In contact, the wall's reaction stops
-  /// it: the normal v_I^{k+1} becomes 0 and a_I the acceleration that does
-  /// so, a_I − v_I^{k+1}/Δt, so that v^{k+1} = v + Δt a still holds and step
-  /// 5 (FLIP) gives the particles the contact impulse. Why both signs decide
-  /// (measured, 2D dam break, q = 2 and 3, Δ = 0.02 m): on the velocity
-  /// alone, a DOF is released whenever its noisy mass-averaged velocity
-  /// points away; the film that runs up the right wall, pressed against it,
-  /// then peels off, and the reflected bore reached H4 at T* 5.2 and 4.1
-  /// (pre-reflection RMS 0.27 and 0.38; with the force also deciding: 5.7,
-  /// 5.6 and 0.015, 0.016; the experiment: 6.1). Why the impulse: with
-  /// a_I = 0 in contact (the first revision's rule) a particle keeps its
-  /// velocity into a wall, and one that reached the ceiling would never fall
-  /// back. Motion away from the wall, not pushed into it, is left free.
+  /// Separable: a wall DOF is in contact this step when fluid touches its
+  /// wall (a particle's extent meets it) and moves or is pushed into it (the
+  /// normal v_I^{k+1} or a_I points into the wall); it is released when both
+  /// point away, i.e. when holding it would take a wall that pulls. In
+  /// contact, the wall's reaction stops it: the normal v_I^{k+1} becomes 0 and
+  /// a_I the acceleration that does so, a_I − v_I^{k+1}/Δt, so that
+  /// v^{k+1} = v + Δt a still holds and step 5 (FLIP) gives the particles the
+  /// contact impulse. Measured (2D dam break, q = 2 and 3, Δ = 0.02 m):
+  ///  * release on the velocity alone: a wall DOF is released whenever its
+  ///    noisy mass-averaged velocity points away; the film that runs up the
+  ///    right wall, pressed against it, peels off, and the reflected bore
+  ///    reached H4 at T* 5.2 and 4.1 (pre-reflection RMS 0.27 and 0.38; with
+  ///    the force also deciding: 5.7, 5.6 and 0.015, 0.016; experiment 6.1);
+  ///  * a_I = 0 in contact (the first revision's rule): a particle keeps its
+  ///    velocity into a wall, and one on the ceiling never falls back;
+  ///  * contact before the fluid touches the wall: the impulse acts on the
+  ///    whole support of the wall DOF, the last cell, and stopped the surge
+  ///    front there, a cell short of the wall (arrival T* 2.76 and 2.72 instead
+  ///    of the experiment's 2.59).
   ///
   /// Holding (the first revision): both normal components are zeroed,
-  /// whatever their sign.
+  /// whatever their sign and whether fluid touches the wall.
   template <class Record>
   void stop_motion_into_walls(std::vector<Record>& field, int a_offset, int v_offset, double dt,
-                              const DofBox<Dim>& box) const {
-    for_each_wall_dof(box, [&](DofIndex I, int a, double inward) {
+                              const std::vector<std::uint8_t>& touched, const DofBox<Dim>& box) const {
+    for_each_wall_dof(box, [&](DofIndex I, int a, double inward, std::uint8_t face) {
       Record& r = field[I];
       if (contact(a) == WallContact::holding) {
         r[a_offset + a] = 0.0;
         r[v_offset + a] = 0.0;
-      } else if (inward * r[v_offset + a] < 0.0 || inward * r[a_offset + a] < 0.0) {
+      } else if ((touched[I] & face) && (inward * r[v_offset + a] < 0.0 || inward * r[a_offset + a] < 0.0)) {
         r[a_offset + a] -= r[v_offset + a] / dt;
         r[v_offset + a] = 0.0;
       }
     });
   }
   template <class Record>
-  void stop_motion_into_walls(std::vector<Record>& field, int a_offset, int v_offset, double dt) const {
-    stop_motion_into_walls(field, a_offset, v_offset, dt, all_);
+  void stop_motion_into_walls(std::vector<Record>& field, int a_offset, int v_offset, double dt,
+                              const std::vector<std::uint8_t>& touched) const {
+    stop_motion_into_walls(field, a_offset, v_offset, dt, touched, all_);
   }
 
   /// Step 6 on the wall DOFs of `box`: the remapped velocity v̄_I
   /// (v_bar[I] at v_bar_offset) of a DOF that step 4 held in contact (its
   /// normal v_I^{k+1}, motion[I] at v_offset, is then 0) has no normal
   /// component; a DOF that step 4 released keeps it unless it points into
-  /// the wall. Holding: zero whatever its sign. The contact is
-  /// decided once a step, by the momentum update: deciding it again on v̄_I
-  /// alone lets the acoustic noise of a column at rest release the bed every
-  /// other step, and the strain rate of those one-sided releases decompressed
-  /// the bottom of the at-rest column by 10 % in 0.5 s (q = 2, Δ = 0.02 m).
+  /// the wall; one that no fluid touches keeps it. Holding: zero whatever its
+  /// sign. The contact is decided once a step, by the momentum update:
+  /// deciding it again on v̄_I alone lets the acoustic noise of a column at
+  /// rest release the bed every other step, and the strain rate of those
+  /// one-sided releases decompressed the bottom of the at-rest column by 10 %
+  /// in 0.5 s (q = 2, Δ = 0.02 m).
   template <class Record, class MotionRecord>
   void stop_remapped_velocity(std::vector<Record>& v_bar, int v_bar_offset, const std::vector<MotionRecord>& motion,
-                              int v_offset, const DofBox<Dim>& box) const {
-    for_each_wall_dof(box, [&](DofIndex I, int a, double inward) {
+                              int v_offset, const std::vector<std::uint8_t>& touched, const DofBox<Dim>& box) const {
+    for_each_wall_dof(box, [&](DofIndex I, int a, double inward, std::uint8_t face) {
       double& v = v_bar[I][v_bar_offset + a];
-      const bool separated = contact(a) == WallContact::separable && inward * motion[I][v_offset + a] > 0.0;
-      if (!separated || inward * v < 0.0) v = 0.0;
+      if (contact(a) == WallContact::holding) {
+        v = 0.0;
+      } else if (touched[I] & face) {
+        const bool released = inward * motion[I][v_offset + a] > 0.0;
+        if (!released || inward * v < 0.0) v = 0.0;
+      }
     });
   }
   template <class Record, class MotionRecord>
   void stop_remapped_velocity(std::vector<Record>& v_bar, int v_bar_offset, const std::vector<MotionRecord>& motion,
-                              int v_offset) const {
-    stop_remapped_velocity(v_bar, v_bar_offset, motion, v_offset, all_);
+                              int v_offset, const std::vector<std::uint8_t>& touched) const {
+    stop_remapped_velocity(v_bar, v_bar_offset, motion, v_offset, touched, all_);
   }
 
   /// After step 5: a particle whose update took its centre across a wall is
@@ -134,8 +160,9 @@ class SlipWalls {
   }
 
  private:
-  // f(I, axis, inward) for every DOF of `box` on a wall: inward = +1 on the
-  // wall at 0 of the axis, −1 on the wall at L (the inward normal's sign).
+  // f(I, axis, inward, face) for every DOF of `box` on a wall: inward = +1
+  // on the wall at 0 of the axis, −1 on the wall at L (the inward normal's
+  // sign); face: the wall's bit of faces_touched().
   template <class F>
   void for_each_wall_dof(const DofBox<Dim>& box, F&& f) const {
     for (int a = 0; a < Dim; ++a) {
@@ -145,7 +172,8 @@ class SlipWalls {
         IndexBlock& r = on_wall.range[static_cast<std::size_t>(a)];
         r = {std::max(r.begin, wall), std::min(r.end, wall + 1)};
         const double inward = wall == 0 ? 1.0 : -1.0;
-        for_each_dof_in_box(on_wall, stride_, [&](DofIndex I) { f(I, a, inward); });
+        const auto face = static_cast<std::uint8_t>(1u << (2 * a + (wall == 0 ? 0 : 1)));
+        for_each_dof_in_box(on_wall, stride_, [&](DofIndex I) { f(I, a, inward, face); });
       }
     }
   }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace wcbsmpm {
@@ -141,6 +142,11 @@ class Grid {
   auto mv_bar_I(DofIndex I) const { return mv_bar_padded_I[I].template head<Dim>(); }
   auto v_bar_I(DofIndex I) { return v_bar_padded_I[I].template head<Dim>(); }
   auto v_bar_I(DofIndex I) const { return v_bar_padded_I[I].template head<Dim>(); }
+
+  /// The box faces that the extent of a particle in the DOF's support meets
+  /// (bit 2a: the face x_a = 0, bit 2a + 1: x_a = L_a), set by P2G: a wall
+  /// acts on a DOF only once fluid touches the wall (SlipWalls).
+  std::vector<std::uint8_t> faces_touched_I;
 
   // DOF fields, stored for the kernels; read them through the accessors above.
   std::vector<Sums> sums_I;

@@ -20,10 +20,11 @@ struct Particles {
   std::vector<double> V_p;        ///< volume (m³)
   std::vector<double> pressure_p; ///< Tait pressure P_p (Pa)
   std::vector<Mat<Dim>> sigma_p;  ///< Cauchy stress (Pa)
-  /// Half the particle's extent along x at creation (m): half its share of
-  /// the block's lattice (cell/ppc, or its Gauss weight's share of the cell).
-  /// The gate plate stops a particle's extent, not its centre (SPEC §2.4).
-  std::vector<double> half_width_p;
+  /// Half the particle's extent along each axis at creation (m): half its
+  /// share of the block's lattice (cell/ppc, or its Gauss weight's share of
+  /// the cell). A particle is a volume (SPEC §2.4): the gate plate stops its
+  /// extent, and a wall acts on it once its extent meets the wall.
+  std::vector<Vec<Dim>> half_size_p;
   /// Index at creation. The stepper reorders the particles for memory
   /// locality (sort_by); outputs and messages name a particle by its id.
   std::vector<std::size_t> id_p;
@@ -31,9 +32,10 @@ struct Particles {
   std::size_t n_particles() const { return x_p.size(); }
 
   /// Append one particle at rest-frame position x with the given state and
-  /// half width along x (m); its stress is the isotropic −P of the given pressure.
+  /// half extents (m; a point by default); its stress is the isotropic −P of
+  /// the given pressure.
   void add(const Vec<Dim>& x, const Vec<Dim>& v, double mass, double density, double pressure,
-           double half_width = 0.0) {
+           const Vec<Dim>& half_size = Vec<Dim>::Zero()) {
     x_p.push_back(x);
     X_p.push_back(x);
     v_p.push_back(v);
@@ -42,7 +44,7 @@ struct Particles {
     V_p.push_back(mass / density);
     pressure_p.push_back(pressure);
     sigma_p.push_back(-pressure * Mat<Dim>::Identity());
-    half_width_p.push_back(half_width);
+    half_size_p.push_back(half_size);
     id_p.push_back(id_p.size());
   }
 
@@ -73,7 +75,7 @@ struct Particles {
     permute(V_p, order, buffers.scalars);
     permute(pressure_p, order, buffers.scalars);
     permute(sigma_p, order, buffers.matrices);
-    permute(half_width_p, order, buffers.scalars);
+    permute(half_size_p, order, buffers.vectors);
     permute(id_p, order, buffers.indices);
   }
 

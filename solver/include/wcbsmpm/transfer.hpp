@@ -27,7 +27,8 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
 }
 
 /// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6) and internal force
-/// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs. The body force of eq. 8,
+/// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs, and the walls that fluid touches
+/// (Grid::faces_touched_I). The body force of eq. 8,
 /// Σ S_Ip m_p b, is m_I b for a uniform b and is added by update_grid().
 /// The sums are added to those on the grid: scatter_particles_to_grid() on a
 /// cleared grid (Grid::clear), or particles_to_grid(), which clears it first.
@@ -36,8 +37,12 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
                                const StripSchedule& schedule, Grid<Dim>& grid) {
   using Sums = typename Grid<Dim>::Sums;
   constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
+  const Vec<Dim> box_size = grid.size();
   schedule.for_each_particle([&](std::size_t p) {
     const auto& w = weights[p];
+    // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
+    if (const std::uint8_t faces = faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
+      for_each_stencil_dof(grid, w, [&](DofIndex I, double, const auto&) { grid.faces_touched_I[I] |= faces; });
     const double m_p = particles.m_p[p];
     const Vec<Dim> mv_p = m_p * particles.v_p[p];
     const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
@@ -125,7 +130,7 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
       v_I.setZero();
     }
   });
-  walls.stop_motion_into_walls(grid.a_v_I, 0, Grid<Dim>::padded, dt, box);
+  walls.stop_motion_into_walls(grid.a_v_I, 0, Grid<Dim>::padded, dt, grid.faces_touched_I, box);
 #pragma omp barrier
 }
 
@@ -163,7 +168,7 @@ inline void grid_to_particle(const Grid<Dim>& grid, const ParticleWeights<Dim, O
                              double t_new, const SlipWalls<Dim>& walls, Particles<Dim>& particles, std::size_t p) {
   const double x_old = particles.x_p[p][0];
   interpolate_grid_motion(grid, w, dt, particles, p);
-  gate.enforce(x_old, particles.half_width_p[p], particles.x_p[p], particles.v_p[p], t_new);
+  gate.enforce(x_old, particles.half_size_p[p][0], particles.x_p[p], particles.v_p[p], t_new);
   walls.keep_inside(particles.x_p[p], particles.v_p[p]);
 }
 
@@ -213,7 +218,7 @@ void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& wall
     else
       grid.v_bar_padded_I[I].setZero();
   });
-  walls.stop_remapped_velocity(grid.v_bar_padded_I, 0, grid.a_v_I, Grid<Dim>::padded, box);
+  walls.stop_remapped_velocity(grid.v_bar_padded_I, 0, grid.a_v_I, Grid<Dim>::padded, grid.faces_touched_I, box);
 #pragma omp barrier
 }
 
