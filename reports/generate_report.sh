@@ -9,7 +9,7 @@
 #   --no-build     use the binaries already in the build tree (the ctest fixture of label `report`)
 #   --convergence  folder of the convergence tables (default BUILD/verification/runs/convergence,
 #                  written by `ctest -L convergence`; the report says "not yet measured" without it)
-# The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, seven sensitivity variants (q = 2,
+# The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01 m, nine sensitivity variants (q = 2,
 # Δ = 0.02 m) and the cost benchmark: 12 minutes on 2 cores (measured). A case is re-run only if its
 # inputs or the solver binary changed since its last completed run (a stamp in each run folder).
 # Writes OUT/index.html, OUT/report.md, OUT/metrics.json, OUT/figures/, OUT/runs/, OUT/bench/, OUT/validation/.
@@ -87,11 +87,17 @@ if [ $quick = 0 ]; then
   # The boundary model (SPEC §2.4): the first revision's gate contact at particle centres, and its holding walls.
   runs+=("sensitivity_gate_centre|$case_2d|gate.contact=\"centre\"")
   runs+=("sensitivity_walls_holding|$case_2d|walls.contact=\"holding\"")
+  # At Δ = 0.01 m the run-up jet reaches the ceiling and a sheet falls across H4 (issue 15 note): the same run
+  # with the ceiling out of reach, and the q = 3 Gauss layout of SPEC §7.
+  runs+=("sensitivity_q2_d0.01_tall_box|$case_2d|domain.cell=0.01 domain.size=[1.61,1.2]")
+  runs+=("sensitivity_q3_d0.01_gauss|$case_2d|basis.order=3 domain.cell=0.01 block[0].placement=\"gauss\" block[0].ppc=3")
 fi
 
 # run_case NAME CASE SETS: runs into $out/runs/NAME unless its stamp is current.
 run_case() {
   local name=$1 file=$2 sets="$3 $common_sets" dir="$out/runs/$1" args=()
+  local -
+  set -f  # block[0].… and [1.61,1.2] are --set values, not file patterns
   for s in $sets; do args+=(--set "$s"); done
   local stamp
   stamp=$( { echo "$solver_hash"; sha256sum "$file"; echo "$sets"; } | sha256sum | cut -c1-32)
@@ -140,7 +146,11 @@ log "${#runs[@]} cases, $jobs at a time, into $out/runs (each simulates ${end_s}
 progress "${#runs[@]}" "$end_s" &
 progress_pid=$!
 trap 'kill "$progress_pid" 2>/dev/null || true' EXIT
-printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -I{} bash -c 'IFS="|" read -r n f s <<< "{}"; run_case "$n" "$f" "$s"'
+# Each job reads its line of the list (xargs passes only the line number: a --set value such as
+# gate.contact="centre" keeps its quotes).
+mkdir -p "$out/runs"
+printf '%s\n' "${runs[@]}" > "$out/runs/list.txt"
+seq 1 "${#runs[@]}" | xargs -P "$jobs" -I{} bash -c 'IFS="|" read -r n f s < <(sed -n "{}p" "$out/runs/list.txt"); run_case "$n" "$f" "$s"'
 kill "$progress_pid" 2>/dev/null || true
 wait "$progress_pid" 2>/dev/null || true
 

@@ -47,6 +47,7 @@ std::string describe_variant(const json& s) {
   if (s.value("gate_contact", "extent") == "centre") parts.push_back("gate stops particle centres");
   if (s.value("wall_contact", "separable") == "holding") parts.push_back("walls hold the fluid both ways");
   if (s.value("placement", "uniform") != "uniform") parts.push_back(s.value("placement", "") + " particle placement");
+  if (s.value("tank_height_m", 0.6) != 0.6) parts.push_back(fmt::format("tank {:g} m high (the ceiling out of the jet's reach)", s.value("tank_height_m", 0.6)));
   std::string text;
   for (const auto& p : parts) text += (text.empty() ? "" : ", ") + p;
   return text.empty() ? "paper set-up" : text;

@@ -139,7 +139,8 @@ json to_json(const RunMetrics& m) {
                    {"clamp_negative_pressure", s.clamp_negative_pressure},
                    {"gate_contact", s.gate_contact},
                    {"wall_contact", s.wall_contact},
-                   {"placement", s.placement}};
+                   {"placement", s.placement},
+                   {"tank_height_m", s.tank_height_m}};
   j["cost"] = {{"ms_per_step", m.cost.ms_per_step},
                {"wall_time_s", m.cost.wall_time_s},
                {"n_steps", m.cost.n_steps},

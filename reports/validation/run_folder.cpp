@@ -59,6 +59,7 @@ std::string RunSettings::variant() const {
   if (has_gate && gate_contact != "extent") add("gate" + gate_contact);
   if (wall_contact != "separable") add("walls" + wall_contact);
   if (placement != "uniform") add(placement);
+  if (tank_height_m != 0.6) add(fmt::format("height{:g}", tank_height_m));
   return v;
 }
 
@@ -71,6 +72,7 @@ RunSettings settings_from_case(const json& c) {
   const json& size = at(c, {"domain", "size"}, where);
   if (!size.is_array() || size.empty() || !size[0].is_number()) fail(where, "domain.size is not an array of numbers");
   s.tank_length_m = size[0].get<double>();
+  if (size.size() > 1 && size[1].is_number()) s.tank_height_m = size[1].get<double>();
   s.h0_m = number(c, {"reference", "h0"}, where);
   const json& blocks = at(c, {"block"}, where);
   if (!blocks.is_array() || blocks.empty()) fail(where, "block is not a non-empty array");

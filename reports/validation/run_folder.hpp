@@ -18,6 +18,7 @@ struct RunSettings {
   double cell_m = 0.0;            ///< case.domain.cell, the nominal Δ (m)
   double spacing_x_m = 0.0;       ///< grid.spacing_m[0], the actual x spacing L/N (m)
   double tank_length_m = 0.0;     ///< case.domain.size[0]
+  double tank_height_m = 0.6;     ///< case.domain.size[1]
   double h0_m = 0.0;              ///< case.reference.h0
   int particles_per_cell = 0;     ///< case.block[0].ppc
   bool has_gate = false;          ///< a [gate] table exists
