@@ -61,6 +61,16 @@ class SlipWalls {
   /// How the walls normal to axis a act.
   WallContact contact(int a) const { return contact_[static_cast<std::size_t>(a)]; }
 
+  /// The faces_touched() bits of the separable walls, the only ones whose
+  /// contact depends on touching fluid: P2G records no others (in the
+  /// one-cell-thick 3D slab every particle touches both holding z walls).
+  std::uint8_t faces_in_contact_rule() const {
+    std::uint8_t bits = 0;
+    for (int a = 0; a < Dim; ++a)
+      if (contact(a) == WallContact::separable) bits |= static_cast<std::uint8_t>(3u << (2 * a));
+    return bits;
+  }
+
   /// Step 4 on the wall DOFs of `box` (all DOFs by default), after
   /// v_I^{k+1} = v_I + Δt a_I: field[I] holds a_I at a_offset and v_I^{k+1}
   /// at v_offset (the free values, as if there were no wall); touched[I] the

@@ -120,7 +120,7 @@ class Stepper {
     compute_weights(basis_, particles_, weights_);     // no barrier: the build reads the same blocks
     grid_.clear(schedule_.clear_box(grid_));           // no barrier: the build's two come before P2G
     schedule_.build(weights_);
-    scatter_particles_to_grid(particles_, weights_, schedule_, grid_);            // steps 1–2
+    scatter_particles_to_grid(particles_, weights_, schedule_, grid_, walls_.faces_in_contact_rule());  // steps 1–2
     update_grid(dt, mass_threshold_, gravity_, walls_, grid_, schedule_.grid_box(grid_));  // steps 3–4
     grid_to_particles_and_remap(weights_, schedule_, dt, gate_, t_new, mass_threshold_, walls_, particles_,
                                 grid_);                                            // steps 5–6

@@ -32,17 +32,18 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
 /// Σ S_Ip m_p b, is m_I b for a uniform b and is added by update_grid().
 /// The sums are added to those on the grid: scatter_particles_to_grid() on a
 /// cleared grid (Grid::clear), or particles_to_grid(), which clears it first.
+/// faces: the faces_touched() bits to record (SlipWalls::faces_in_contact_rule: the holding walls need none).
 template <int Dim, int Order>
 void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
-                               const StripSchedule& schedule, Grid<Dim>& grid) {
+                               const StripSchedule& schedule, Grid<Dim>& grid, std::uint8_t faces = 0xFF) {
   using Sums = typename Grid<Dim>::Sums;
   constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
   const Vec<Dim> box_size = grid.size();
   schedule.for_each_particle([&](std::size_t p) {
     const auto& w = weights[p];
     // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
-    if (const std::uint8_t faces = faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
-      for_each_stencil_dof(grid, w, [&](DofIndex I, double, const auto&) { grid.faces_touched_I[I] |= faces; });
+    if (const std::uint8_t touched = faces & faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
+      for_each_stencil_dof(grid, w, [&](DofIndex I, double, const auto&) { grid.faces_touched_I[I] |= touched; });
     const double m_p = particles.m_p[p];
     const Vec<Dim> mv_p = m_p * particles.v_p[p];
     const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
