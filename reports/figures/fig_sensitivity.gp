@@ -23,7 +23,7 @@ do for [fmt in "png svg"] {
   H = 150 + 42 * n
   eval terminal(fmt, 1100, H)
   set output out.'.'.fmt
-  set multiplot layout 1,2 margins 0.30,0.98,70.0 / H,1 - 40.0 / H spacing 0.03
+  set multiplot layout 1,2 margins 0.36,0.98,70.0 / H,1 - 40.0 / H spacing 0.03
   set title 'front L* RMS, T* ∈ [0, 2.42]'
   set xlabel 'L* RMS'
   set xrange [0:1.15 * (front_max > front_tol ? front_max : front_tol)]

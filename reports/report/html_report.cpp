@@ -84,16 +84,24 @@ std::string setup(const json& d) {
   std::string gauges;
   for (const auto& g : c["gauge"]) gauges += (gauges.empty() ? "" : ", ") + esc(str(g["name"])) + " x = " + num(g["x"], "{:g}") + " m";
   const json& f = c["fluid"];
-  std::string gate = c.contains("gate") ? fmt::format("plate at x = {} m rising at {} m/s (bottom edge y = v·t){}", num(c["gate"]["x"], "{:g}"),
-                                                      num(c["gate"]["speed"], "{:g}"),
-                                                      c["gate"]["speed"].get<double>() == 0 ? ": instantaneous removal" : "")
+  // SPEC §2.4: the gate stops a particle's extent (or its centre, the first revision's rule).
+  const bool stops_centre = c.contains("gate") && c["gate"].value("contact", "extent") == "centre";
+  std::string gate = c.contains("gate") ? fmt::format("plate at x = {} m rising at {} m/s (bottom edge y = v·t){}; it stops a particle {}",
+                                                      num(c["gate"]["x"], "{:g}"), num(c["gate"]["speed"], "{:g}"),
+                                                      c["gate"]["speed"].get<double>() == 0 ? ": instantaneous removal" : "",
+                                                      stops_centre ? "at its centre (gate.contact = \"centre\")"
+                                                                   : "at its extent, centre ± half its lattice spacing")
                                         : "no gate";
+  const bool holding = c.contains("walls") && c["walls"].value("contact", "separable") == "holding";
+  const std::string walls = holding ? "free-slip walls on every face, holding the fluid both ways (walls.contact = \"holding\")"
+                                    : "free-slip walls on every face, separable (SPEC §2.4): a wall holds the fluid that touches it "
+                                      "while it moves or is pushed into the wall, and releases it when both point away";
   h += fmt::format("<p>Resolved case of run <code>{}</code> (<code>{}</code>); all runs of the paper's set-up differ only "
                    "in the order q and Δ.</p>\n<table>\n",
                    esc(str(s["reference_run"])), esc(str(s["case_file"])));
   auto row = [&h](const std::string& k, const std::string& v) { h += "<tr><th>" + k + "</th><td>" + v + "</td></tr>\n"; };
   row("dimension", fmt::format("{}D", c["dim"].get<int>()));
-  row("tank", vec(c["domain"]["size"]) + " m, free-slip walls on every face");
+  row("tank", vec(c["domain"]["size"]) + " m, " + walls);
   auto box = [](const json& lo, const json& hi) {
     std::string t;
     for (std::size_t i = 0; i < lo.size(); ++i) t += (t.empty() ? "" : " × ") + fmt::format("[{}, {}]", num(lo[i], "{:g}"), num(hi[i], "{:g}"));

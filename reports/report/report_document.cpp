@@ -41,13 +41,13 @@ std::string describe_variant(const json& s) {
   if (!s["cfl"].is_null()) parts.push_back(fmt::format("CFL-controlled Δt, C = {:g}", s["cfl"].get<double>()));
   else if (!s["fixed_dt_s"].is_null() && s["fixed_dt_s"].get<double>() != 1e-5)
     parts.push_back(fmt::format("Δt = {:g} s", s["fixed_dt_s"].get<double>()));
-  if (s["particles_per_cell"].get<int>() != 2) parts.push_back(fmt::format("{} particles per cell per axis", s["particles_per_cell"].get<int>()));
+  if (s["particles_per_cell"].get<int>() != 2) parts.push_back(fmt::format("ppc = {}", s["particles_per_cell"].get<int>()));
   if (s["clamp_negative_pressure"].get<bool>()) parts.push_back("negative pressure clamped");
   // Runs of the first revision's boundary model (SPEC §2.4 before its revision).
   if (s.value("gate_contact", "extent") == "centre") parts.push_back("gate stops particle centres");
   if (s.value("wall_contact", "separable") == "holding") parts.push_back("walls hold the fluid both ways");
-  if (s.value("placement", "uniform") != "uniform") parts.push_back(s.value("placement", "") + " particle placement");
-  if (s.value("tank_height_m", 0.6) != 0.6) parts.push_back(fmt::format("tank {:g} m high (the ceiling out of the jet's reach)", s.value("tank_height_m", 0.6)));
+  if (s.value("placement", "uniform") == "gauss") parts.push_back("Gauss–Legendre layout");
+  if (s.value("tank_height_m", 0.6) != 0.6) parts.push_back(fmt::format("tank {:g} m high", s.value("tank_height_m", 0.6)));
   std::string text;
   for (const auto& p : parts) text += (text.empty() ? "" : ", ") + p;
   return text.empty() ? "paper set-up" : text;
@@ -486,7 +486,9 @@ std::string sensitivity_csv(const json& document) {
   auto csv_num = [](const json& v) { return std::isfinite(number_or_nan(v)) ? fmt::format("{:.6g}", v.get<double>()) : std::string("NaN"); };
   std::string s = "label,description,front_rms,arrival_error,gauge_score\n";
   for (const auto& r : document["sensitivity"]) {
-    std::string desc = r["description"];
+    // Each group's baseline and variants at one q and Δ: say which, so the figure's rows read alone.
+    std::string desc = fmt::format("q = {}, Δ = {:g} m: {}", r["order"].get<int>(), r["cell_m"].get<double>(),
+                                   r["description"].get<std::string>());
     std::replace(desc.begin(), desc.end(), ',', ';');
     s += fmt::format("{},\"{}\",{},{},{}\n", r["label"].get<std::string>(), desc, csv_num(r["front_rms"]),
                      csv_num(r["arrival_error"]), csv_num(r["gauge_score"]));
