@@ -95,9 +95,11 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
   for (const auto& gauge : config.gauges) columns.push_back("Htop_" + gauge.name);
   for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
+  if constexpr (Dim == 3) columns.insert(columns.end(), {"max_abs_vz", "max_abs_dz"});
   const std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
                     fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 (Htop_<gauge> without spray exclusion) with h0 = {} m, g = {} m/s^2", h0, g),
-                    "units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s",
+                    std::string("units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s") +
+                        (Dim == 3 ? "; max_abs_vz m/s and max_abs_dz m: largest |v_z| and |z - z0| of the particles (a one-cell slab of a 2D flow keeps them at round-off)" : ""),
                     fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x, "
                                 "a particle more than {} cells above the next one below is spray",
                                 config.front_gap_cells, 0.5 * spacing[0], config.gauge_gap_cells)};
@@ -114,6 +116,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     for (const auto& gauge : config.gauges) row.push_back(top_of_band(state, gauge.x_m, 0.5 * spacing[0]) / h0);
     const Totals tot = totals(state, scratch);
     for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
+    if constexpr (Dim == 3) row.insert(row.end(), {tot.max_abs_vz, tot.max_abs_dz});
     probes.row(row);
     last_sampled_step = stepper.n_steps();
   };

@@ -86,6 +86,21 @@ TEST(DamBreakSmoke, ThreeDimensionalOneCellThickEqualsTwoDimensional) {
   }
 }
 
+TEST(DamBreakSmoke, OneCellThickSlabStaysTwoDimensional) {
+  // The shipped 3D case (q = 2): its only interior z DOF is the slab's mid-plane one, which the z-symmetric
+  // layout keeps at v_z = 0, and the z walls hold; so v_z and the z displacement are round-off only (measured
+  // 3.3e-12 m/s and 4.3e-15 m to t = 0.5 s). 1e-9 m/s (a few 1e-10 of the flow speed) and 1e-9 m leave a margin of
+  // about 300 and catch any z motion of the scheme. (q = 3, whose two interior z DOFs admit a breathing mode of
+  // the slab, reached 3.2 m/s at Δ = 0.04 m: issue 17.)
+  const auto vz = probe("dambreak_d004_3d", "max_abs_vz");
+  const auto dz = probe("dambreak_d004_3d", "max_abs_dz");
+  ASSERT_FALSE(vz.empty());
+  for (std::size_t i = 0; i < vz.size(); ++i) {
+    EXPECT_LE(vz[i], 1e-9) << "sample " << i;
+    EXPECT_LE(dz[i], 1e-9) << "sample " << i;
+  }
+}
+
 TEST(DamBreakSmoke, ProbesAreBitIdenticalForOneAndTwoThreads) {
   std::ifstream one(run_dir("dambreak_d004_2d") + "/probes.csv"), two(run_dir("dambreak_d004_2d_2threads") + "/probes.csv");
   const std::string a((std::istreambuf_iterator<char>(one)), {}), b((std::istreambuf_iterator<char>(two)), {});

@@ -69,6 +69,10 @@ struct Totals {
   double max_speed = 0.0;       ///< m/s
   double min_density = std::numeric_limits<double>::infinity();  ///< kg/m³
   double max_density = 0.0;
+  /// 3D: the largest |v_z| (m/s) and |z_p − Z_p| (m, z displacement since creation). A slab with slip walls on
+  /// both z faces, particles placed symmetrically and no z forcing is a 2D flow: both stay at round-off (issue 17).
+  double max_abs_vz = 0.0;
+  double max_abs_dz = 0.0;
 };
 
 /// Largest particle speed |v_p| (m/s): all the step loop needs (the CFL time
@@ -96,6 +100,10 @@ Totals totals(const Particles<Dim>& particles, std::vector<double>& scratch) {
     t.momentum_y += m * particles.v_p[p][1];
     t.min_density = std::min(t.min_density, particles.rho_p[p]);
     t.max_density = std::max(t.max_density, particles.rho_p[p]);
+    if constexpr (Dim == 3) {
+      t.max_abs_vz = std::max(t.max_abs_vz, std::abs(particles.v_p[p][2]));
+      t.max_abs_dz = std::max(t.max_abs_dz, std::abs(particles.x_p[p][2] - particles.X_p[p][2]));
+    }
   }
   t.max_speed = max_speed(particles);
   return t;
