@@ -157,6 +157,16 @@ class Reader {
     fail(key, *node, "a string");
   }
 
+  // A string that must be one of `options`, options[0] being the default (used and recorded when absent).
+  std::string choice(toml::table& table, const std::string& prefix, const std::string& name,
+                     const std::vector<std::string>& options) const {
+    const std::string value = string(table, prefix, name, options.front());
+    if (std::find(options.begin(), options.end(), value) != options.end()) return value;
+    std::string expected;
+    for (std::size_t i = 0; i < options.size(); ++i) expected += (i ? " or \"" : "\"") + options[i] + "\"";
+    fail(prefix + name, *table.get(name), expected);
+  }
+
   // An array of exactly `length` numbers (length < 0: any length).
   std::vector<double> reals(toml::table& table, const std::string& prefix, const std::string& name, int length,
                             std::optional<std::vector<double>> fallback) const {
@@ -369,12 +379,9 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
     if (block.particles_per_cell < 1 || block.particles_per_cell > 16)
       r.fail(prefix + "ppc", std::to_string(block.particles_per_cell), "1 to 16 particles per cell per axis");
     block.velocity_m_per_s = r.reals(t, prefix, "velocity", dim, std::vector<double>(static_cast<std::size_t>(dim), 0.0));
-    const std::string density = r.string(t, prefix, "density", std::string("uniform"));
-    if (density != "uniform" && density != "hydrostatic") r.fail(prefix + "density", *t.get("density"), "\"uniform\" or \"hydrostatic\"");
-    block.hydrostatic_density = density == "hydrostatic";
-    const std::string placement = r.string(t, prefix, "placement", std::string("uniform"));
-    if (placement != "uniform" && placement != "gauss") r.fail(prefix + "placement", *t.get("placement"), "\"uniform\" or \"gauss\"");
-    block.placement = placement == "gauss" ? ParticlePlacement::gauss_legendre : ParticlePlacement::uniform;
+    block.hydrostatic_density = r.choice(t, prefix, "density", {"uniform", "hydrostatic"}) == "hydrostatic";
+    block.placement = r.choice(t, prefix, "placement", {"uniform", "gauss"}) == "gauss" ? ParticlePlacement::gauss_legendre
+                                                                                      : ParticlePlacement::uniform;
     double count = 1.0;
     for (int a = 0; a < dim; ++a) {
       const auto i = static_cast<std::size_t>(a);
@@ -409,20 +416,12 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source, c
     if (!(c.gate_x_m > 0.0 && c.gate_x_m < c.domain_size_m[0])) r.fail("gate.x", *gate->get("x"), "a position inside (0, Lx)");
     c.gate_speed_m_per_s = r.real(*gate, "gate.", "speed", 0.0);
     if (!(c.gate_speed_m_per_s >= 0.0)) r.fail("gate.speed", *gate->get("speed"), "a lifting speed >= 0 (0: instantaneous removal)");
-    const std::string contact = r.string(*gate, "gate.", "contact", std::string("extent"));
-    if (contact != "extent" && contact != "centre") r.fail("gate.contact", *gate->get("contact"), "\"extent\" or \"centre\"");
-    c.gate_contact_at_centre = contact == "centre";
+    c.gate_contact_at_centre = r.choice(*gate, "gate.", "contact", {"extent", "centre"}) == "centre";
   }
 
   auto& walls = r.table(root, "walls");
-  const std::string wall_contact = r.string(walls, "walls.", "contact", std::string("separable"));
-  if (wall_contact != "separable" && wall_contact != "holding")
-    r.fail("walls.contact", *walls.get("contact"), "\"separable\" or \"holding\"");
-  c.walls_holding = wall_contact == "holding";
-  const std::string wall_contact_z = r.string(walls, "walls.", "contact_z", std::string("holding"));
-  if (wall_contact_z != "separable" && wall_contact_z != "holding")
-    r.fail("walls.contact_z", *walls.get("contact_z"), "\"holding\" or \"separable\"");
-  c.walls_z_holding = wall_contact_z == "holding";
+  c.walls_holding = r.choice(walls, "walls.", "contact", {"separable", "holding"}) == "holding";
+  c.walls_z_holding = r.choice(walls, "walls.", "contact_z", {"holding", "separable"}) == "holding";
 
   auto& time = r.table(root, "time");
   c.end_time_s = r.real(time, "time.", "end", std::nullopt);

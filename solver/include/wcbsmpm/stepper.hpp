@@ -82,7 +82,6 @@ class Stepper {
   const Grid<Dim>& grid() const { return grid_; }
   const Fluid& fluid() const { return fluid_; }
   const Gate& gate() const { return gate_; }
-  const SlipWalls<Dim>& walls() const { return walls_; }
   const TensorBasis<Dim, Order>& basis() const { return basis_; }
   double mass_threshold() const { return mass_threshold_; }
   /// Set after a step whose state is not sane; the state is kept as it is.
