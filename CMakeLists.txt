@@ -22,6 +22,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
+# Architecture (-march, option WCBSMPM_ARCH) and floating-point contraction (WCBSMPM_FP_CONTRACT) for every target,
+# so a plain `cmake -DCMAKE_BUILD_TYPE=Release` build and the presets compile the same code (docs/build_flags.md).
+include(cmake/WcbsmpmBuildFlags.cmake)
+
 # Warnings as an interface target, not global flags.
 add_library(wcbsmpm_warnings INTERFACE)
 target_compile_options(wcbsmpm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)

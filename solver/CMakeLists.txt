@@ -10,7 +10,7 @@ add_custom_target(wcbsmpm_version
     -DVERSION=${PROJECT_VERSION}
     -DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}
     -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}}"
+    "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}} ${WCBSMPM_CXX_FLAGS_PROJECT}"
     -P ${PROJECT_SOURCE_DIR}/solver/write_version.cmake
   BYPRODUCTS ${WCBSMPM_VERSION_HEADER}
   COMMENT "version header")
