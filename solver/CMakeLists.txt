@@ -24,13 +24,15 @@ add_library(wcbsmpm_solver
   src/bspline_basis.cpp
   src/checkpoint.cpp
   src/cost_benchmark.cpp
+  src/gauss_legendre.cpp
   src/grid.cpp
   src/log.cpp
   src/output.cpp
   src/runner.cpp
   src/setup.cpp
   src/stepper_2d.cpp
-  src/stepper_3d.cpp)
+  src/stepper_3d.cpp
+  src/wall_pressure.cpp)
 add_dependencies(wcbsmpm_solver wcbsmpm_version)
 target_include_directories(wcbsmpm_solver PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(wcbsmpm_solver

@@ -79,6 +79,15 @@ const std::vector<KeySpec>& case_keys() {
       {"gauge[].x", "float", "m", "required", "[0, Lx]",
        "gauge position; h = largest particle y within one cell width centred on x (the paper's rule), spray excluded "
        "(probes.gauge_gap_cells); Htop_NAME is the rule without exclusion"},
+      {"pressure_probe[].name", "string", "-", "required", "letters, digits, _; unique",
+       "wall pressure sensor name; probes.csv gets the column P_NAME (Pa), pressure.csv P_NAME and Pmean_NAME"},
+      {"pressure_probe[].wall", "string", "-", "required", "\"x_min\", \"x_max\", \"y_min\", \"y_max\" (3D also \"z_min\", \"z_max\")",
+       "the wall the sensor sits on (x_max: the downstream wall x = Lx)"},
+      {"pressure_probe[].position", "array of floats", "m", "required", "a point of that wall",
+       "centre of the sensing face; the pressure is the mean over the face of the normal traction recovered from "
+       "the wall's reaction on its DOFs (solver/include/wcbsmpm/wall_pressure.hpp)"},
+      {"pressure_probe[].size", "float", "m", "required", "> 0, the face inside the wall",
+       "width of the sensing face (a segment in 2D, a square in 3D; Lobovsky's sensors: 0.0042)"},
       {"probes.front_gap_cells", "float", "cells", "2", ">= 0",
        "particles beyond an x-gap wider than this many cells are spray, not the front (0: the largest x of all "
        "particles)"},
@@ -86,6 +95,9 @@ const std::vector<KeySpec>& case_keys() {
        "walking down a gauge's band from its top, a particle whose next neighbour below (or the bed) is further than "
        "this many cells is spray, not the water level (0: the paper's rule, the largest y in the band)"},
       {"output.dt", "float", "s", "time.end/200", "> 0", "probe sampling interval (probes.csv)"},
+      {"output.pressure_dt", "float", "s", "5e-5 with pressure probes, else 0", ">= 0",
+       "interval of pressure.csv rows: P_NAME at the sampled step and Pmean_NAME, the mean over the steps since the "
+       "previous row (5e-5 s = 20 kHz, the experiment's sampling rate); 0 = no pressure.csv"},
       {"output.vtu_dt", "float", "s", "0", ">= 0", "VTU snapshot interval; 0 = only output.snapshot_times"},
       {"output.snapshot_times", "array of floats", "s", "[]", "each in [0, time.end]", "extra snapshot times"},
       {"output.snapshot_csv", "boolean", "-", "false", "true/false",
@@ -346,6 +358,81 @@ std::string to_text(const toml::table& table, bool json) {
   return os.str();
 }
 
+// Gauge and probe names become CSV column names.
+const std::regex& probe_name_re() {
+  static const std::regex re("[A-Za-z0-9_]+");
+  return re;
+}
+
+// [[gauge]]: water-level gauges.
+void parse_gauges(toml::table& root, const Reader& r, CaseConfig& c) {
+  toml::node* gauges = root.get("gauge");
+  if (!gauges) return;
+  const auto* array = gauges->as_array();
+  if (!array) r.fail("gauge", *gauges, "an array of tables [[gauge]]");
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    auto& t = *root.get("gauge")->as_array()->get(i)->as_table();
+    const std::string prefix = fmt::format("gauge[{}].", i);
+    GaugeConfig gauge{r.string(t, prefix, "name", std::nullopt), r.real(t, prefix, "x", std::nullopt)};
+    if (!std::regex_match(gauge.name, probe_name_re()))
+      r.fail(prefix + "name", *t.get("name"), "a name of letters, digits and _");
+    for (const auto& other : c.gauges)
+      if (other.name == gauge.name) r.fail(prefix + "name", *t.get("name"), "a name not used by another gauge");
+    if (gauge.x_m < 0.0 || gauge.x_m > c.domain_size_m[0])
+      r.fail(prefix + "x", *t.get("x"), "a position inside [0, Lx]");
+    c.gauges.push_back(gauge);
+  }
+}
+
+// [[pressure_probe]]: wall pressure sensors, and output.pressure_dt (read here: its default depends on them).
+void parse_pressure_probes(toml::table& root, const Reader& r, CaseConfig& c) {
+  static const char* const walls[] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+  if (toml::node* probes = root.get("pressure_probe")) {
+    const auto* array = probes->as_array();
+    if (!array) r.fail("pressure_probe", *probes, "an array of tables [[pressure_probe]]");
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      auto& t = *root.get("pressure_probe")->as_array()->get(i)->as_table();
+      const std::string prefix = fmt::format("pressure_probe[{}].", i);
+      PressureProbeConfig probe;
+      probe.name = r.string(t, prefix, "name", std::nullopt);
+      if (!std::regex_match(probe.name, probe_name_re()))
+        r.fail(prefix + "name", *t.get("name"), "a name of letters, digits and _");
+      for (const auto& other : c.pressure_probes)
+        if (other.name == probe.name)
+          r.fail(prefix + "name", *t.get("name"), "a name not used by another pressure probe");
+      const std::string wall = r.string(t, prefix, "wall", std::nullopt);
+      const auto* found = std::find(std::begin(walls), std::begin(walls) + 2 * c.dim, wall);
+      if (found == std::begin(walls) + 2 * c.dim)
+        r.fail(prefix + "wall", *t.get("wall"), c.dim == 2 ? "one of \"x_min\", \"x_max\", \"y_min\", \"y_max\""
+                                                           : "one of \"x_min\", \"x_max\", \"y_min\", \"y_max\", "
+                                                             "\"z_min\", \"z_max\"");
+      const auto index = static_cast<int>(found - std::begin(walls));
+      probe.axis = index / 2;
+      probe.side = index % 2 ? 1 : -1;
+      probe.position_m = r.reals(t, prefix, "position", c.dim, std::nullopt);
+      probe.size_m = r.real(t, prefix, "size", std::nullopt);
+      if (!(probe.size_m > 0.0)) r.fail(prefix + "size", *t.get("size"), "a face width > 0");
+      const auto a = static_cast<std::size_t>(probe.axis);
+      const double on_wall = probe.side > 0 ? c.domain_size_m[a] : 0.0;
+      for (std::size_t b = 0; b < c.domain_size_m.size(); ++b) {
+        const double x = probe.position_m[b], L = c.domain_size_m[b];
+        if (b == a ? std::abs(x - on_wall) > 1.0e-9 * L : (x - 0.5 * probe.size_m < 0.0 || x + 0.5 * probe.size_m > L))
+          r.fail(prefix + "position", *t.get("position"),
+                 fmt::format("a point of the wall {} whose face (size {} m) lies inside the box", wall, probe.size_m));
+      }
+      c.pressure_probes.push_back(probe);
+    }
+  }
+  auto& output = r.table(root, "output");
+  c.pressure_interval_s = r.real(output, "output.", "pressure_dt", c.pressure_probes.empty() ? 0.0 : 5.0e-5);
+  if (!(c.pressure_interval_s >= 0.0))
+    r.fail("output.pressure_dt", *output.get("pressure_dt"), "a sampling interval >= 0 (0: no pressure.csv)");
+  if (c.pressure_interval_s > 0.0 && c.pressure_probes.empty())
+    r.fail("output.pressure_dt", *output.get("pressure_dt"), "no pressure_dt without a [[pressure_probe]]");
+  if (c.pressure_interval_s > 0.0 && c.end_time_s / c.pressure_interval_s > 1.0e7)
+    r.fail("output.pressure_dt", *output.get("pressure_dt"), "at most 1e7 samples to time.end");
+}
+
 }  // namespace
 
 CaseConfig parse_case(const std::string& toml_text, const std::string& source,
@@ -524,23 +611,8 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
   c.reference_height_m = r.real(reference, "reference.", "h0", c.blocks[0].max_m[1] - c.blocks[0].min_m[1]);
   if (!(c.reference_height_m > 0.0)) r.fail("reference.h0", *reference.get("h0"), "a height > 0");
 
-  if (toml::node* gauges = root.get("gauge")) {
-    const auto* array = gauges->as_array();
-    if (!array) r.fail("gauge", *gauges, "an array of tables [[gauge]]");
-    static const std::regex name_re("[A-Za-z0-9_]+");
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      auto& t = *root.get("gauge")->as_array()->get(i)->as_table();
-      const std::string prefix = fmt::format("gauge[{}].", i);
-      GaugeConfig gauge{r.string(t, prefix, "name", std::nullopt), r.real(t, prefix, "x", std::nullopt)};
-      if (!std::regex_match(gauge.name, name_re))
-        r.fail(prefix + "name", *t.get("name"), "a name of letters, digits and _");
-      for (const auto& other : c.gauges)
-        if (other.name == gauge.name) r.fail(prefix + "name", *t.get("name"), "a name not used by another gauge");
-      if (gauge.x_m < 0.0 || gauge.x_m > c.domain_size_m[0])
-        r.fail(prefix + "x", *t.get("x"), "a position inside [0, Lx]");
-      c.gauges.push_back(gauge);
-    }
-  }
+  parse_gauges(root, r, c);
+  parse_pressure_probes(root, r, c);
 
   auto& probes = r.table(root, "probes");
   c.front_gap_cells = r.real(probes, "probes.", "front_gap_cells", 2.0);

@@ -1,4 +1,4 @@
-// Checkpoint files: a small tagged binary format ("WCBSMPM-CHECKPOINT 3").
+// Checkpoint files: a small tagged binary format ("WCBSMPM-CHECKPOINT 4").
 #include "wcbsmpm/checkpoint.hpp"
 
 #include "wcbsmpm/output.hpp"
@@ -12,7 +12,8 @@
 namespace wcbsmpm {
 namespace {
 
-constexpr char magic[] = "WCBSMPM-CHECKPOINT 3\n";  // 2: particle ids (the particles are reordered); 3: half sizes (gate and wall contact)
+// 2: particle ids (the particles are reordered); 3: half sizes (gate and wall contact); 4: wall pressure sensors
+constexpr char magic[] = "WCBSMPM-CHECKPOINT 4\n";
 
 class Writer {
  public:
@@ -95,6 +96,11 @@ void write_progress(Writer& w, const RunProgress& p) {
   w.array(p.snapshot_times);
   w.pod<std::uint64_t>(p.snapshot_files.size());
   for (const auto& f : p.snapshot_files) w.text(f);
+  w.text(p.pressure_rows);
+  w.array(p.pressure_latest);
+  w.array(p.pressure_sums);
+  w.pod(p.pressure_steps_in_sum);
+  w.pod(p.pressure_next_row);
 }
 
 RunProgress read_progress(Reader& r) {
@@ -114,6 +120,11 @@ RunProgress read_progress(Reader& r) {
   p.snapshot_times = r.array<double>();
   const auto n = r.pod<std::uint64_t>();
   for (std::uint64_t i = 0; i < n; ++i) p.snapshot_files.push_back(r.text());
+  p.pressure_rows = r.text();
+  p.pressure_latest = r.array<double>();
+  p.pressure_sums = r.array<double>();
+  p.pressure_steps_in_sum = r.pod<std::int64_t>();
+  p.pressure_next_row = r.pod<std::int64_t>();
   return p;
 }
 

@@ -348,6 +348,8 @@ CaseConfig scaled_dambreak_case(const CaseConfig& base, double scale, long long 
   c.gate_x_m *= scale;
   c.reference_height_m *= scale;
   c.gauges.clear();
+  c.pressure_probes.clear();  // on the scaled box's wall they would be elsewhere; nothing here reads them
+  c.pressure_interval_s = 0.0;
   c.snapshot_times_s.clear();
   c.snapshot_interval_s = 0.0;
   c.end_time_s = static_cast<double>(steps) * *c.time_step_s;
@@ -358,7 +360,7 @@ CaseConfig scaled_dambreak_case(const CaseConfig& base, double scale, long long 
 std::vector<std::string> scaled_case_overrides(const CaseConfig& scaled) {
   const auto list = [](const std::vector<double>& v) { return fmt::format("[{}]", fmt::join(v, ", ")); };
   std::vector<std::string> set = {fmt::format("domain.size={}", list(scaled.domain_size_m)), "gauge=[]",
-                                  "output.snapshot_times=[]", "output.vtu_dt=0.0",
+                                  "pressure_probe=[]", "output.snapshot_times=[]", "output.vtu_dt=0.0",
                                   fmt::format("time.end={}", scaled.end_time_s),
                                   fmt::format("reference.h0={}", scaled.reference_height_m)};
   for (std::size_t b = 0; b < scaled.blocks.size(); ++b) {

@@ -22,8 +22,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 }
 
 ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::vector<std::string>& comments,
-                     const std::vector<std::string>& columns)
-    : directory_(directory), n_columns_(columns.size()) {
+                     const std::vector<std::string>& columns, const std::string& stem)
+    : directory_(directory), stem_(stem), n_columns_(columns.size()) {
   std::string head;
   for (const auto& c : comments) head += fmt::format("# {}\n", c);
   for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
@@ -31,13 +31,14 @@ ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::vector<s
   open(head);
 }
 
-ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns)
-    : directory_(directory), n_columns_(n_columns) {
+ProbeFile::ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns,
+                     const std::string& stem)
+    : directory_(directory), stem_(stem), n_columns_(n_columns) {
   open(content);
 }
 
 void ProbeFile::open(const std::string& content) {
-  const auto path = directory_ / "probes.csv.part";
+  const auto path = directory_ / (stem_ + ".csv.part");
   file_ = std::fopen(path.string().c_str(), "wb");
   if (!file_) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
   std::fputs(content.c_str(), file_);
@@ -45,7 +46,7 @@ void ProbeFile::open(const std::string& content) {
 }
 
 std::string ProbeFile::content() const {
-  std::ifstream in(directory_ / "probes.csv.part", std::ios::binary);
+  std::ifstream in(directory_ / (stem_ + ".csv.part"), std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
@@ -67,13 +68,13 @@ void ProbeFile::close() {
 
 void ProbeFile::complete() {
   close();
-  std::filesystem::rename(directory_ / "probes.csv.part", directory_ / "probes.csv");
+  std::filesystem::rename(directory_ / (stem_ + ".csv.part"), directory_ / (stem_ + ".csv"));
 }
 
 void ProbeFile::abandon() {
   close();
   std::error_code ec;
-  std::filesystem::rename(directory_ / "probes.csv.part", directory_ / "probes.partial.csv", ec);
+  std::filesystem::rename(directory_ / (stem_ + ".csv.part"), directory_ / (stem_ + ".partial.csv"), ec);
 }
 
 template <int Dim>

@@ -4,6 +4,7 @@
 #include "wcbsmpm/checkpoint.hpp"
 #include "wcbsmpm/log.hpp"
 #include "wcbsmpm/output.hpp"
+#include "wcbsmpm/pressure_recorder.hpp"
 #include "wcbsmpm/probes.hpp"
 #include "wcbsmpm/setup.hpp"
 #include "wcbsmpm/stepper.hpp"
@@ -69,7 +70,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   // Output folder and files: nothing is created before the case is valid.
   const fs::path out = options.out_dir;
   fs::create_directories(out / "snapshots");
-  for (const char* stale : {"probes.csv", "probes.partial.csv", "particles.pvd", "manifest.json"}) fs::remove(out / stale);
+  for (const char* stale : {"probes.csv", "probes.partial.csv", "pressure.csv", "pressure.partial.csv", "particles.pvd",
+                            "manifest.json"})
+    fs::remove(out / stale);
   if (!restarting) {
     // A new run: the snapshots of an earlier run in this folder would mix with this one's.
     fs::remove(out / "checkpoint.bin");
@@ -96,14 +99,30 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   for (const auto& gauge : config.gauges) columns.push_back("Htop_" + gauge.name);
   for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
   if constexpr (Dim == 3) columns.insert(columns.end(), {"max_abs_vz", "max_abs_dz"});
-  const std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
+  std::vector<std::string> sensor_names;
+  for (const auto& probe : config.pressure_probes) sensor_names.push_back(probe.name);
+  for (const auto& name : sensor_names) columns.push_back("P_" + name);
+  std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
                     fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 (Htop_<gauge> without spray exclusion) with h0 = {} m, g = {} m/s^2", h0, g),
                     std::string("units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s") +
                         (Dim == 3 ? "; max_abs_vz m/s and max_abs_dz m: largest |v_z| and |z - z0| of the particles (a one-cell slab of a 2D flow keeps them at round-off)" : ""),
                     fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x, "
                                 "a particle more than {} cells above the next one below is spray",
                                 config.front_gap_cells, 0.5 * spacing[0], config.gauge_gap_cells)};
+  std::vector<std::string> pressure_comments = {probe_comments[0]};
+  if (!config.pressure_probes.empty()) {
+    const std::string what = "P_<sensor>: mean over the sensing face of the normal traction recovered from the wall's reaction on its "
+                             "DOFs during the step (Pa; 0 before the first step; solver/include/wcbsmpm/wall_pressure.hpp)";
+    probe_comments.push_back(what);
+    pressure_comments.push_back(fmt::format("units: t s; T_star = t*sqrt(g/h0) with h0 = {} m, g = {} m/s^2; {}", h0, g, what));
+    pressure_comments.push_back(fmt::format("Pmean_<sensor>: the mean of P_<sensor> over the steps since the previous row; "
+                                            "one row every {} s", config.pressure_interval_s));
+  }
   ProbeFile probes = restarting ? ProbeFile(out, progress.probe_rows, columns.size()) : ProbeFile(out, probe_comments, columns);
+  PressureRecorder<Dim> pressure(make_pressure_probes<Dim>(config, stepper.grid()), sensor_names,
+                                 config.pressure_interval_s, time_scale, out, pressure_comments,
+                                 restarting ? &progress : nullptr);
+  const Vec<Dim> gravity = make_vector<Dim>(config.gravity_m_per_s2);
   std::vector<double> scratch;
   long long last_sampled_step = restarting ? progress.last_sampled_step : -1;
   double dt = config.time_step_s.value_or(0.0);
@@ -117,6 +136,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     const Totals tot = totals(state, scratch);
     for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
     if constexpr (Dim == 3) row.insert(row.end(), {tot.max_abs_vz, tot.max_abs_dz});
+    row.insert(row.end(), pressure.latest().begin(), pressure.latest().end());
     probes.row(row);
     last_sampled_step = stepper.n_steps();
   };
@@ -179,6 +199,8 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     const auto t0 = clock::now();
     stepper.step(dt);
     step_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    if (!stepper.failure().failed)
+      pressure.after_step(stepper.grid(), gravity, dt, stepper.mass_threshold(), stepper.time());
 
     if (stepper.failure().failed || stop_requested) {
       const bool interrupted = !stepper.failure().failed;
@@ -198,6 +220,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
         now.next_periodic_snapshot = next_periodic_snapshot;
         now.max_cfl_seen = max_cfl_seen;
         now.probe_rows = probes.content();
+        pressure.save(now);
         for (const auto& [t, file] : index.entries()) {
           now.snapshot_times.push_back(t);
           now.snapshot_files.push_back(file);
@@ -219,6 +242,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       }
       if (!interrupted) sample();  // the failed state, for inspection
       probes.abandon();
+      pressure.abandon();
       manifest["n_steps"] = stepper.n_steps();
       finish(interrupted ? "interrupted" : "failed", reason);
       throw RunFailure(reason, interrupted);
@@ -244,6 +268,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   }
   if (last_sampled_step != stepper.n_steps()) sample();  // the final state
   probes.complete();
+  pressure.complete();
   log::end_progress();
 
   RunSummary summary;

@@ -1,6 +1,8 @@
 // Construction of grid, particles, fluid and gate from a CaseConfig.
 #include "wcbsmpm/setup.hpp"
 
+#include "wcbsmpm/gauss_legendre.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -36,31 +38,6 @@ AxisPoints uniform_points(double lo, double hi, double spacing, int ppc) {
     axis.length.push_back(step);
   }
   return axis;
-}
-
-// Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1] (Newton
-// iteration on the Legendre polynomial from the Chebyshev guess; converges to
-// round-off in a few steps for n ≤ 16).
-void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
-  nodes.assign(static_cast<std::size_t>(n), 0.0);
-  weights.assign(static_cast<std::size_t>(n), 0.0);
-  for (int k = 0; k < n; ++k) {
-    double z = std::cos(M_PI * (k + 0.75) / (n + 0.5)), dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = z;  // P_{j-1}, P_j from P_0, P_1 by Bonnet's recursion up to j = n
-      for (int j = 2; j <= n; ++j) {
-        const double p2 = ((2.0 * j - 1.0) * z * p1 - (j - 1.0) * p0) / j;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    nodes[static_cast<std::size_t>(n - 1 - k)] = z;  // ascending order
-    weights[static_cast<std::size_t>(n - 1 - k)] = 2.0 / ((1.0 - z * z) * dp * dp);
-  }
 }
 
 // Gauss–Legendre layout: [lo, hi] cut at the grid lines k·spacing, ppc Gauss
@@ -150,9 +127,19 @@ WallContacts make_wall_contacts(const CaseConfig& config) {
   return {config.walls_holding ? WallContact::holding : WallContact::separable, z};
 }
 
+template <int Dim>
+std::vector<WallPressureProbe<Dim>> make_pressure_probes(const CaseConfig& config, const Grid<Dim>& grid) {
+  std::vector<WallPressureProbe<Dim>> probes;
+  for (const PressureProbeConfig& probe : config.pressure_probes)
+    probes.emplace_back(grid, SensorFace<Dim>{probe.axis, probe.side, make_vector<Dim>(probe.position_m), probe.size_m});
+  return probes;
+}
+
 template Grid<2> make_grid<2>(const CaseConfig&);
 template Grid<3> make_grid<3>(const CaseConfig&);
 template Particles<2> make_particles<2>(const CaseConfig&, const Grid<2>&, const TaitEquationOfState&);
 template Particles<3> make_particles<3>(const CaseConfig&, const Grid<3>&, const TaitEquationOfState&);
+template std::vector<WallPressureProbe<2>> make_pressure_probes<2>(const CaseConfig&, const Grid<2>&);
+template std::vector<WallPressureProbe<3>> make_pressure_probes<3>(const CaseConfig&, const Grid<3>&);
 
 }  // namespace wcbsmpm

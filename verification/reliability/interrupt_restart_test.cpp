@@ -1,4 +1,4 @@
-// SIGINT mid-run checkpoints and exits 3; --restart continues to a bit-identical probes.csv. A blow-up stops cleanly.
+// SIGINT mid-run checkpoints and exits 3; --restart continues to a bit-identical probes.csv and pressure.csv. A blow-up stops cleanly.
 #include "reference_table.hpp"
 
 #include <gtest/gtest.h>
@@ -58,6 +58,8 @@ TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
   const fs::path whole = base / "whole", cut = base / "cut";
   ASSERT_EQ(wait_exit(spawn(run_args(whole))), 0);
   const std::string expected = slurp(whole / "probes.csv");
+  const std::string expected_pressure = slurp(whole / "pressure.csv");  // the shipped case's wall sensors
+  ASSERT_FALSE(expected_pressure.empty());
   const auto n_rows = std::count(expected.begin(), expected.end(), '\n');
 
   // Interrupt once about a third of the rows are written.
@@ -73,6 +75,8 @@ TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
   ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
   EXPECT_FALSE(fs::exists(cut / "probes.csv")) << "an interrupted run must not leave a finished-looking probes.csv";
   EXPECT_TRUE(fs::exists(cut / "probes.partial.csv"));
+  EXPECT_FALSE(fs::exists(cut / "pressure.csv"));
+  EXPECT_TRUE(fs::exists(cut / "pressure.partial.csv"));
   std::ifstream manifest_in(cut / "manifest.json");
   EXPECT_EQ(nlohmann::json::parse(manifest_in)["status"], "interrupted");
   const std::string partial = slurp(cut / "probes.partial.csv");
@@ -81,6 +85,8 @@ TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
 
   ASSERT_EQ(wait_exit(spawn({WCBSMPM_CLI, "run", "--restart", (cut / "checkpoint.bin").string(), "--out", cut.string(), "--quiet"})), 0);
   EXPECT_TRUE(slurp(cut / "probes.csv") == expected) << "restarted probes.csv differs from the uninterrupted run";
+  // Its means over the sampling interval too: the checkpoint keeps the sums of the interrupted interval.
+  EXPECT_TRUE(slurp(cut / "pressure.csv") == expected_pressure) << "restarted pressure.csv differs";
 }
 
 TEST(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {

@@ -22,3 +22,8 @@ gtest_discover_tests(grid_box_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NU
 # wall leaves it (both fail with the holding walls, which the tests also run), no particle crosses a wall by rounding.
 wcbsmpm_gtest(wall_contact_test transfer wall_contact_test.cpp)
 gtest_discover_tests(wall_contact_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The wall pressure sensors (issue 18): face weights against the B-spline integrals, the reactions' impulse against
+# the momentum the fluid takes from the wall, a column at rest against the exact Tait pressure.
+wcbsmpm_gtest(wall_pressure_test transfer wall_pressure_test.cpp)
+gtest_discover_tests(wall_pressure_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)

@@ -1,6 +1,7 @@
 // Layer 2: the separable walls of SPEC §2.4 (revised) through the full Stepper — a splash falls back from the
 // ceiling, fluid moving away from a side wall leaves it, and no particle leaves the box by rounding. Each test also
 // runs the first revision's holding walls, on which the first two fail: that is the defect the revision removes.
+#include "fluid_block.hpp"
 #include "single_particle.hpp"
 #include "wcbsmpm/fluid.hpp"
 #include "wcbsmpm/stepper.hpp"
@@ -23,37 +24,6 @@ constexpr double rho0 = 1000.0, dt = 1.0e-4;
 const WeaklyCompressibleFluid& fluid() {
   static const WeaklyCompressibleFluid f{TaitEquationOfState{rho0, 20.0, 7.0}, NewtonianViscosity{1.0e-3}, false};
   return f;
-}
-
-/// A block of particles, ppc 2 per cell per axis, filling the cells [lo, hi) of the test grid, at rest density
-/// and velocity v.
-template <int Dim>
-Particles<Dim> block_of_cells(const Vec<Dim>& lo_cells, const Vec<Dim>& hi_cells, const Vec<Dim>& v) {
-  const Vec<Dim> L = box_size<Dim>();
-  const auto N = box_cells<Dim>();
-  Vec<Dim> h, lo, step;
-  std::array<int, Dim> n{};
-  std::size_t total = 1;
-  for (int a = 0; a < Dim; ++a) {
-    h[a] = L[a] / N[static_cast<std::size_t>(a)];
-    lo[a] = lo_cells[a] * h[a];
-    step[a] = 0.5 * h[a];
-    n[static_cast<std::size_t>(a)] = static_cast<int>(std::lround(2.0 * (hi_cells[a] - lo_cells[a])));
-    total *= static_cast<std::size_t>(n[static_cast<std::size_t>(a)]);
-  }
-  Particles<Dim> particles;
-  const double volume = step.prod();
-  for (std::size_t k = 0; k < total; ++k) {
-    Vec<Dim> x;
-    std::size_t rest = k;
-    for (int a = 0; a < Dim; ++a) {
-      const auto na = static_cast<std::size_t>(n[static_cast<std::size_t>(a)]);
-      x[a] = lo[a] + (static_cast<double>(rest % na) + 0.5) * step[a];
-      rest /= na;
-    }
-    particles.add(x, v, rho0 * volume, rho0, 0.0, 0.5 * step);
-  }
-  return particles;
 }
 
 template <int Dim>
@@ -120,7 +90,7 @@ TYPED_TEST(WallContactTest, BlobMovingAwayFromASideWallLeavesIt) {
   for (const WallContact contact : {WallContact::separable, WallContact::holding}) {
     const bool separable = contact == WallContact::separable;
     SCOPED_TRACE(separable ? "separable" : "holding");
-    auto stepper = stepper_for<D, Q>(block_of_cells<D>(lo, hi, v), Vec<D>::Zero(), contact);
+    auto stepper = stepper_for<D, Q>(block_of_cells<D>(lo, hi, v, rho0), Vec<D>::Zero(), contact);
     for (int n = 0; n < static_cast<int>(std::lround(t / dt)); ++n) {
       stepper.step(dt);
       ASSERT_FALSE(stepper.failure().failed) << stepper.failure().what << " at step " << n;

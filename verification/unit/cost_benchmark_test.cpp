@@ -66,6 +66,7 @@ TEST_P(ScaledToTarget, LiesInsideItsBox) {
   const double k = wcbsmpm::scaling_factor(GetParam(), wcbsmpm::count_particles(base));
   const CaseConfig scaled = wcbsmpm::scaled_dambreak_case(base, k, steps);
   EXPECT_TRUE(scaled.gauges.empty());
+  EXPECT_TRUE(scaled.pressure_probes.empty());
   EXPECT_TRUE(scaled.snapshot_times_s.empty());
   ASSERT_TRUE(scaled.has_gate);
   EXPECT_GT(scaled.gate_x_m, 0.0);

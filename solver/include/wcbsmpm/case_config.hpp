@@ -46,6 +46,16 @@ struct GaugeConfig {
   double x_m = 0.0;
 };
 
+/// A wall pressure sensor (case [[pressure_probe]]): probes.csv gets P_<name>, pressure.csv P_<name> and
+/// Pmean_<name> (WallPressureProbe).
+struct PressureProbeConfig {
+  std::string name;
+  int axis = 0;                     ///< the wall is normal to this axis ...
+  int side = 1;                     ///< ... at 0 (−1) or at L_axis (+1): pressure_probe[].wall "x_min" … "z_max"
+  std::vector<double> position_m;   ///< the face's centre, a point of the wall
+  double size_m = 0.0;              ///< width of the sensing face (a segment in 2D, a square in 3D)
+};
+
 /// The resolved, validated case; SI units in the names.
 struct CaseConfig {
   std::string source;  ///< the case file's path as given
@@ -76,6 +86,10 @@ struct CaseConfig {
   bool force_time_step = false;       ///< accept a fixed Δt above max_cfl
   double reference_height_m = 1.0;
   std::vector<GaugeConfig> gauges;
+  std::vector<PressureProbeConfig> pressure_probes;
+  /// Interval of pressure.csv's rows (s); 0: no pressure.csv. Default 5e-5 s (20 kHz, the experiment's sampling)
+  /// when there are pressure probes.
+  double pressure_interval_s = 0.0;
   double front_gap_cells = 2.0;  ///< spray separated by more than this many cells is not the front
   double gauge_gap_cells = 2.0;  ///< spray above a vertical gap wider than this many cells is not the water level
   double output_interval_s = 0.0;

@@ -26,6 +26,11 @@ struct RunProgress {
   std::string probe_rows;         ///< probes.csv so far, header included
   std::vector<double> snapshot_times;
   std::vector<std::string> snapshot_files;
+  std::string pressure_rows;          ///< pressure.csv so far, header included (empty without it)
+  std::vector<double> pressure_latest;  ///< the sensors' last readings (Pa)
+  std::vector<double> pressure_sums;    ///< their sums since the last pressure.csv row
+  std::int64_t pressure_steps_in_sum = 0;
+  std::int64_t pressure_next_row = 1;
 };
 
 /// Write progress and particles to path (atomically). Binary, little-endian

@@ -14,16 +14,17 @@ namespace wcbsmpm {
 /// `path` is either absent, the old file, or complete.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
-/// probes.csv: a '#' header block (case, git hash, units), one header row,
-/// then one row per sample. Written as probes.csv.part while the run goes on
-/// (flushed at every row, so it stays readable); complete() renames it to
-/// probes.csv, abandon() to probes.partial.csv.
+/// probes.csv (or STEM.csv, e.g. pressure.csv): a '#' header block (case, git
+/// hash, units), one header row, then one row per sample. Written as
+/// STEM.csv.part while the run goes on (flushed at every row, so it stays
+/// readable); complete() renames it to STEM.csv, abandon() to STEM.partial.csv.
 class ProbeFile {
  public:
   ProbeFile(const std::filesystem::path& directory, const std::vector<std::string>& comments,
-            const std::vector<std::string>& columns);
+            const std::vector<std::string>& columns, const std::string& stem = "probes");
   /// Continue a file from its earlier content (header and rows), on restart.
-  ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns);
+  ProbeFile(const std::filesystem::path& directory, const std::string& content, std::size_t n_columns,
+            const std::string& stem = "probes");
   ~ProbeFile();
   ProbeFile(const ProbeFile&) = delete;
   ProbeFile& operator=(const ProbeFile&) = delete;
@@ -40,6 +41,7 @@ class ProbeFile {
   void open(const std::string& content);
   void close();
   std::filesystem::path directory_;
+  std::string stem_;
   std::FILE* file_ = nullptr;
   std::size_t n_columns_;
 };

@@ -6,6 +6,9 @@
 #include "wcbsmpm/fluid.hpp"
 #include "wcbsmpm/grid.hpp"
 #include "wcbsmpm/particles.hpp"
+#include "wcbsmpm/wall_pressure.hpp"
+
+#include <vector>
 
 namespace wcbsmpm {
 
@@ -24,6 +27,10 @@ Particles<Dim> make_particles(const CaseConfig& config, const Grid<Dim>& grid, c
 WeaklyCompressibleFluid make_fluid(const CaseConfig& config);
 Gate make_gate(const CaseConfig& config);
 WallContacts make_wall_contacts(const CaseConfig& config);
+
+/// The case's [[pressure_probe]] sensors, in their order.
+template <int Dim>
+std::vector<WallPressureProbe<Dim>> make_pressure_probes(const CaseConfig& config, const Grid<Dim>& grid);
 
 template <int Dim>
 Vec<Dim> make_vector(const std::vector<double>& values) {
