@@ -1,6 +1,13 @@
 # Fig. 5 (a)-(d) of the paper: water levels H* at the gauges H1-H4 against T*, each order, both experimental series.
 # gnuplot -e "dir='reports/figures'; runs='DIR1 DIR2 DIR3'; orders='1 2 3'; ref='reference_data/lobovsky2014_h300'; out='fig5'" fig5_gauges.gp
+# Optional unc='gauge_uncertainty.csv' (order,cell_m,gauge,T_star,H_star,U; wcbsmpm-report --figure-data): the grid
+# study's pointwise ±U of the finest grid, a band H* ± U per order (give it only for that Δ).
 load dir.'/style.gp'
+bands = ''
+if (exists("unc")) bands = "for [i=1:words(orders)] unc using 'T_star':" . \
+  "(column('order') == word(orders, i) + 0 && strcol('gauge') eq gauge ? column('H_star') - column('U') : NaN):" . \
+  "(column('H_star') + column('U')) with filledcurves lt word(orders, i) + 0 fs transparent solid 0.22 noborder " . \
+  "title (i == 1 ? '±U, grid study' : ''), "
 gauges = 'H1 H2 H3 H4'
 positions = '0.300 0.865 1.114 1.3625'
 # End of the pre-reflection window of each gauge (validated before it, reported after it).
@@ -21,11 +28,11 @@ do for [fmt in "png svg"] {
     exp01 = ref.'/water_level_'.gauge.'_etsin01.csv'
     exp02 = ref.'/water_level_'.gauge.'_etsin02.csv'
     if (g == 1) {
-      plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+      plot @bands for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
              title 'q = '.word(orders, i), \
            exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01'
     } else {
-      plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+      plot @bands for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
              title 'q = '.word(orders, i), \
            exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01', \
            exp02 using "T_star":"H_star" every 3 with points @exp2 title 'ETSIN 02'

@@ -7,6 +7,7 @@ add_library(wcbsmpm_report STATIC
   cost_claims.cpp
   convergence_results.cpp
   grid_study_section.cpp
+  gauge_uncertainty.cpp
   report_document.cpp
   html_report.cpp
   markdown_report.cpp)

@@ -198,6 +198,15 @@ json section_text(const json& s) {
       "have no u_D (0, flagged). **Verdict**: E = S − D against u_val = √(u_num² + u_input² + u_D²). |E| ≤ u_val: the "
       "model error is not resolved by this comparison. **|E| > u_val: a model-error finding**: the comparison error "
       "is larger than the numerical, input and experimental uncertainties explain.");
+  text.push_back(
+      "**Uncertainty in Figs. 4 and 5.** The figures at the study's finest Δ show that grid's solution with its U: "
+      "Fig. 4 as ±U bars on the front SRQs (L* at T* = 1, 1.5, 2 and the arrival T*), Fig. 5 as a band H* ± U per "
+      "order, computed pointwise by the same procedure (at each probe sample T* of the finest run, H* of every grid "
+      "interpolated linearly there: Eça & Hoekstra with four grids, Celik's GCI_fine with three; "
+      "`figures/data/gauge_uncertainty.csv`). The band is wide where the grids disagree sample to sample (a particle "
+      "gauge's saw-tooth, the surge's arrival): such points are oscillatory and take the data-range rule U = 3ΔM. "
+      "Quick mode draws Figs. 4 and 5 at Δ = 0.04 m only while its study's finest grid is 0.01 m with runs to T* = "
+      "2.86, so its figures have no bars or bands.");
   const std::string missing = not_given_list(s);
   if (!missing.empty())
     text.push_back(fmt::format(

@@ -328,6 +328,16 @@ json figure_entry(const ReportInputs& in, const std::string& stem) {
     caption = "(a)–(d): H* = h/h0 at the gauges x = 0.300, 0.865, 1.114, 1.3625 m for q = 1, 2, 3; points: the two "
               "experimental series ETSIN 01 (black circles) and ETSIN 02 (grey squares; H1 has 01 only), every third "
               "sample. The grey band marks the window after the reflected wave returns (not validated).";
+    // The grid study's finest Δ: fig5_gauges.gp draws its ±U band (generate_report.sh passes it for that Δ only).
+    double finest = INFINITY;
+    if (in.grid_study.is_object())
+      for (const auto& o : in.grid_study["orders"]) finest = std::min(finest, o["cell_m"][0].get<double>());
+    if (std::isfinite(finest) && fmt::format("{:g}", finest) == cell)
+      caption += " Shaded, per order: H* ± U of the grid study on this, its finest grid, pointwise: at each probe "
+                 "sample T* of the finest run, H* of every grid of the study (linear between its samples) through the "
+                 "procedure of the SRQs (Eça & Hoekstra with four grids, Celik's GCI_fine with three; the data-range "
+                 "rule U = 3ΔM where the grids oscillate, as they do sample to sample at a particle gauge and where "
+                 "the surge arrives at slightly different T*); see the grid-convergence section.";
   } else if (stem.rfind("fig6_snapshots", 0) == 0) {
     title = fmt::format("Fig. 6 — particles coloured by speed, Δ = {} m", cell);
     caption = "Rows: q = 1, 2, 3; columns: t = 0.32, 0.41, 0.46 s (T* = 1.83, 2.34, 2.63), the paper's instants; "

@@ -1,5 +1,6 @@
 // wcbsmpm-report: writes OUT/index.html, OUT/report.md and OUT/metrics.json from what generate_report.sh left in OUT.
 #include "report/convergence_results.hpp"
+#include "report/gauge_uncertainty.hpp"
 #include "report/grid_study_section.hpp"
 #include "report/html_report.hpp"
 #include "report/markdown_report.hpp"
@@ -39,8 +40,8 @@ int main(int argc, char** argv) {
       "OUT/metrics.json (every number in the report). Claims C5 and C6 are judged here from bench.csv.\n"
       "OUT/validation/grid_study.json (wcbsmpm-validate --grid-study) gives the grid-convergence section.\n"
       "With --figure-data, writes only OUT/figures/data/sensitivity.csv, grid_study.csv,\n"
-      "grid_study_extrapolated.csv and front_uncertainty.csv (inputs of fig_sensitivity.gp,\n"
-      "fig_grid_convergence.gp and of fig4_front.gp's ±U bars).\n"
+      "grid_study_extrapolated.csv, front_uncertainty.csv and gauge_uncertainty.csv (inputs of\n"
+      "fig_sensitivity.gp, fig_grid_convergence.gp, fig4_front.gp's ±U bars and fig5_gauges.gp's ±U band).\n"
       "Exit status 0 when the files were written (whatever the verdicts), 1 on bad input.",
       "wcbsmpm-report"};
   std::string out_dir, mode = "full", command, convergence_dir;
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
       wcbsmpm::write_file_atomically(out / "figures" / "data" / "grid_study_extrapolated.csv",
                                      r::grid_study_extrapolated_csv(doc));
       wcbsmpm::write_file_atomically(out / "figures" / "data" / "front_uncertainty.csv", r::front_uncertainty_csv(doc));
+      wcbsmpm::write_file_atomically(out / "figures" / "data" / "gauge_uncertainty.csv", r::gauge_uncertainty_csv(in));
       return 0;
     }
     wcbsmpm::write_file_atomically(out / "metrics.json", doc.dump(2) + "\n");

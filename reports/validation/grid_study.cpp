@@ -42,18 +42,13 @@ void study_quantity(QuantityGridStudy& s, const GridStudyOptions& options) {
   }
   if (s.convergence) {
     const ThreeGridEstimate& t = s.convergence->three_grid;
-    if (s.convergence->least_squares) {
-      const LeastSquaresEstimate& l = *s.convergence->least_squares;
-      s.procedure = fmt::format("Eça & Hoekstra least squares ({} grids)", l.n_grids);
-      s.uncertainty = l.uncertainty;
-      s.extrapolated = l.extrapolated;
-      s.note = fmt::format("three finest grids: {}; all grids: {}", t.note, l.note);
-    } else {
-      s.procedure = "Celik et al. GCI_fine (three grids)";
-      s.uncertainty = t.gci_fine_abs;
-      s.extrapolated = t.extrapolated;
-      s.note = t.note;
-    }
+    const UsedUncertainty u = used_uncertainty(*s.convergence);
+    s.procedure = u.procedure;
+    s.uncertainty = u.uncertainty;
+    s.extrapolated = u.extrapolated;
+    s.note = s.convergence->least_squares
+                 ? fmt::format("three finest grids: {}; all grids: {}", t.note, s.convergence->least_squares->note)
+                 : t.note;
   }
 
   const double simulated = s.grids.empty() ? not_found : s.grids.front().value;
@@ -137,6 +132,13 @@ json validation_json(const QuantityValidation& v) {
 }
 
 }  // namespace
+
+UsedUncertainty used_uncertainty(const GridConvergence& c) {
+  if (c.least_squares)
+    return {fmt::format("Eça & Hoekstra least squares ({} grids)", c.least_squares->n_grids), c.least_squares->uncertainty,
+            c.least_squares->extrapolated};
+  return {"Celik et al. GCI_fine (three grids)", c.three_grid.gci_fine_abs, c.three_grid.extrapolated};
+}
 
 DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::vector<ExperimentalValue>& experiment,
                              const GridStudyOptions& options) {

@@ -96,6 +96,18 @@ struct DambreakGridStudy {
   std::vector<std::string> skipped;    ///< runs and orders not in the study, with the reason
 };
 
+/// The U of the finest grid's value the study uses, from grid_convergence() of that quantity.
+struct UsedUncertainty {
+  std::string procedure;               ///< "" if neither estimate gives one
+  double uncertainty = not_computed;   ///< U of the finest value, units of the quantity
+  double extrapolated = not_computed;  ///< φ_0 (least squares) or φ_ext^21 (three grids)
+};
+
+/// The Eça & Hoekstra U with ≥ 4 grids (the procedure made for four or more grids with scatter, which the
+/// dam break's particle probes have), else Celik's GCI_fine (absolute). One rule for every SRQ and for the
+/// report's pointwise bands (report/gauge_uncertainty.hpp).
+UsedUncertainty used_uncertainty(const GridConvergence& convergence);
+
 /// The study on SRQ values already computed: runs grouped by order, orders with ≥ 3 cell sizes studied.
 /// Every run must list the same SRQ names in the same order. \throws std::runtime_error for two runs
 /// with the same order and Δ (an exact duplicate) or differing SRQ lists.

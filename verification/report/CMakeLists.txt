@@ -38,9 +38,14 @@ wcbsmpm_gtest(grid_study_section_test report grid_study_section_test.cpp)
 target_link_libraries(grid_study_section_test PRIVATE wcbsmpm_report nlohmann_json::nlohmann_json)
 gtest_discover_tests(grid_study_section_test PROPERTIES LABELS report)
 
+# Fig. 5's pointwise ±U band on synthetic gauge series of known order (no fixture).
+wcbsmpm_gtest(gauge_uncertainty_test report gauge_uncertainty_test.cpp)
+target_link_libraries(gauge_uncertainty_test PRIVATE wcbsmpm_report)
+gtest_discover_tests(gauge_uncertainty_test PROPERTIES LABELS report)
+
 foreach(t report_output_test report_browser_test)
   wcbsmpm_gtest(${t} report ${t}.cpp)
   target_link_libraries(${t} PRIVATE wcbsmpm_report_checks wcbsmpm_report nlohmann_json::nlohmann_json)
-  target_compile_definitions(${t} PRIVATE WCBSMPM_REPORT_DIR="${report_quick_dir}")
+  target_compile_definitions(${t} PRIVATE WCBSMPM_REPORT_DIR="${report_quick_dir}" WCBSMPM_BUILD_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${t} PROPERTIES LABELS report FIXTURES_REQUIRED report_quick)
 endforeach()
