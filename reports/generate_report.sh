@@ -8,8 +8,12 @@
 #   --jobs         cases run at once, one thread each (default 2, the machine's cores)
 #   --build        build tree (default build/release, configured by `cmake --preset release`)
 #   --no-build     use the binaries already in the build tree (the ctest fixture of label `report`)
-#   --convergence  folder of the convergence tables (default BUILD/verification/runs/convergence,
-#                  written by `ctest -L convergence`; the report says "not yet measured" without it)
+#   --convergence  folder of convergence tables to report, used as is (default: the job runs the studies itself)
+# Convergence studies (verification/convergence): the full report runs `ctest -L convergence` (40 s on 2 jobs) into
+# BUILD/verification/runs/convergence; quick mode runs a reduced study, the same 13 refinement studies on their 3
+# coarsest levels (convergence_runs --coarsest 3, about 10 s) and the LiteratureClaims test on them, into
+# BUILD/verification/runs/convergence_reduced. Either is reused while every table is newer than the test binaries,
+# the cases and the study list; quick mode uses fresh full tables when there are some.
 # The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01, 0.005 m to T* = 8 (the grid study of issue 16 on
 # all four), nine sensitivity variants (q = 2, Δ = 0.02 m) and the cost benchmark, longest cases first.
 # Quick mode runs q = 1, 2, 3 at Δ = 0.04 m to T* = 8 (figures, ledger) and, for the grid study only,
@@ -36,7 +40,7 @@ while [ $# -gt 0 ]; do
     --build) build=$2; shift ;;
     --no-build) no_build=1 ;;
     --convergence) convergence=$2; shift ;;
-    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "generate_report.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
   shift
@@ -56,13 +60,17 @@ default_build=0
 if [ -z "$build" ]; then build="$root/build/release"; default_build=1; fi
 build=$(mkdir -p "$build" && cd "$build" && pwd)
 targets=(wcbsmpm wcbsmpm-validate wcbsmpm-report)
+# The convergence suite's binaries exist only in a tree configured with the tests (WCBSMPM_BUILD_TESTS=ON).
+conv_targets=(convergence_runs convergence_order_test convergence_study_test lagrangian_1d_test)
+tests_on() { grep -q '^WCBSMPM_BUILD_TESTS:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; }
 if [ $no_build = 0 ]; then
-  log "building ${targets[*]} in $build"
   if [ $default_build = 1 ]; then
     cmake --preset release >/dev/null
   elif [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
+  if [ -z "$convergence" ] && tests_on; then targets+=("${conv_targets[@]}"); fi
+  log "building ${targets[*]} in $build"
   cmake --build "$build" --parallel "$jobs" --target "${targets[@]}" >/dev/null
 fi
 bin="$build/solver/wcbsmpm"
@@ -71,7 +79,7 @@ report="$build/reports/wcbsmpm-report"
 for exe in "$bin" "$validate" "$report"; do
   [ -x "$exe" ] || { echo "error: $exe not found: build the tree first (or drop --no-build)" >&2; exit 1; }
 done
-[ -n "$convergence" ] || convergence="$build/verification/runs/convergence"
+convergence_given=$convergence
 solver_hash=$(sha256sum "$bin" | cut -c1-16)
 
 case_2d=verification/cases/dambreak_lobovsky_h300.toml
@@ -185,6 +193,83 @@ seq 1 "${#runs[@]}" | xargs -P "$jobs" -I{} bash -c 'IFS="|" read -r n f s < <(s
 kill "$progress_pid" 2>/dev/null || true
 wait "$progress_pid" 2>/dev/null || true
 
+# ---- Convergence studies (verification/convergence), after the cases, on the same job slots ----
+conv_bin="$build/verification/convergence"
+conv_list="$conv_bin/studies.txt"  # "NAME ARGS..." per study, written by verification/convergence/CMakeLists.txt
+full_conv="$build/verification/runs/convergence"     # where ctest -L convergence writes
+reduced_conv="$build/verification/runs/convergence_reduced"
+# conv_fresh DIR: every study of the list has its levels.csv in DIR, and claims_literature.json is there, each newer
+# than every binary of the suite, the cases the studies read and the list (a fresh result of those inputs).
+conv_fresh() {
+  local dir=$1 f i inputs=("$conv_list") outputs=("$1/claims_literature.json")
+  for f in "${conv_targets[@]}"; do [ -f "$conv_bin/$f" ] && inputs+=("$conv_bin/$f"); done
+  inputs+=($(grep -o -- '--case [^ ]*' "$conv_list" | cut -d' ' -f2 | sort -u))
+  while read -r name _; do outputs+=("$dir/$name/levels.csv"); done < "$conv_list"
+  for f in "${outputs[@]}"; do
+    [ -f "$f" ] || return 1
+    for i in "${inputs[@]}"; do [ "$f" -nt "$i" ] || return 1; done
+  done
+}
+json_text() { sed 's/\\/\\\\/g; s/"/\\"/g' <<< "$1"; }
+# main_job.json in DIR: what the report states about the tables (which study, how it was run, its outcome).
+conv_record() {
+  printf '{"study": "%s", "description": "%s"}\n' "$2" "$(json_text "$3")" > "$1/main_job.json"
+}
+run_full_convergence() {
+  local t0 status=0 summary failed
+  t0=$(date +%s)
+  log "convergence studies: ctest -L convergence -j $jobs (about 40 s on two jobs)"
+  rm -f "$full_conv/main_job.json"
+  mkdir -p "$full_conv"
+  ctest --test-dir "$build" -L convergence -j "$jobs" > "$full_conv/ctest.log" 2>&1 || status=$?
+  summary=$(grep -m1 'tests passed' "$full_conv/ctest.log" || echo "ctest exit status $status")
+  failed=$(sed -n '/The following tests FAILED/,$p' "$full_conv/ctest.log" | grep -E '^[[:space:]]+[0-9]+ - ' | sed 's/^[[:space:]]*[0-9]* - //' | paste -sd ';' - || true)
+  [ $status = 0 ] || log "convergence: $summary (see $full_conv/ctest.log)"
+  conv_record "$full_conv" full "The full convergence suite, \`ctest -L convergence -j $jobs\`, run by generate_report.sh at $(date -u +%Y-%m-%dT%H:%MZ) in $(( $(date +%s) - t0 )) s: $summary${failed:+ (failed: $failed)}."
+}
+run_reduced_convergence() {
+  local t0 n checks levels cells status=0
+  t0=$(date +%s)
+  n=$(wc -l < "$conv_list")
+  log "convergence studies, reduced: the $n studies of ctest -L convergence on their 3 coarsest levels"
+  rm -rf "$reduced_conv"
+  mkdir -p "$reduced_conv"
+  # Longest first (the hydrostatic columns are listed last), one thread each, as the ctest fixtures run them.
+  tac "$conv_list" > "$reduced_conv/studies.txt"
+  seq 1 "$n" | OMP_NUM_THREADS=1 xargs -P "$jobs" -I{} bash -c 'read -r name args < <(sed -n "{}p" "$0/studies.txt")
+    "$1/convergence_runs" $args --coarsest 3 --threads 1 --out "$0/$name" > "$0/$name.log" 2>&1 || echo "FAILED $name" >> "$0/failed.txt"' \
+    "$reduced_conv" "$conv_bin" || true
+  # L1 and L2 by the suite's own test, on these tables (it also writes tables.md there).
+  WCBSMPM_CONVERGENCE_DIR="$reduced_conv" "$conv_bin/convergence_order_test" --gtest_filter='LiteratureClaims.*' \
+    > "$reduced_conv/literature_claims.log" 2>&1 || status=$?
+  [ $status = 0 ] || echo "FAILED LiteratureClaims (see literature_claims.log)" >> "$reduced_conv/failed.txt"
+  checks=$(ctest --test-dir "$build" -N -L convergence 2>/dev/null | awk '/Total Tests:/ { print $3 - '"$n"' - 1 }')
+  levels=$(grep -m1 -o -- '--levels [0-9,]*' "$conv_list" | cut -d' ' -f2 | cut -d, -f1-3 | sed 's/,/, /g')
+  cells=$(grep -m1 -o -- '--cells [0-9.,]*' "$conv_list" | cut -d' ' -f2 | cut -d, -f1-3 | sed 's/,/, /g')
+  conv_record "$reduced_conv" reduced "Reduced study (quick mode), run by generate_report.sh --quick at $(date -u +%Y-%m-%dT%H:%MZ) in $(( $(date +%s) - t0 )) s: the $n refinement studies of \`ctest -L convergence\` with their arguments, on their 3 coarsest levels only (\`convergence_runs --coarsest 3\`: the standing wave and the grid crossing at N = $levels, the hydrostatic column at Δ = $cells m; the finest level, about three quarters of the suite's run time, is left out). Each level's errors are those of the full study at that level; the orders are fitted over these three levels, not over the full study's three finest, so they are not the full study's orders. L1 and L2 are judged on them by the suite's LiteratureClaims test. The label's ${checks:-other} checks, whose bounds are set on the full study's finest levels, are not run here; the full report runs \`ctest -L convergence\`.$([ -f "$reduced_conv/failed.txt" ] && echo " Failed: $(paste -sd ';' "$reduced_conv/failed.txt").")"
+}
+if [ -n "$convergence_given" ]; then
+  convergence=$convergence_given
+  log "convergence tables: $convergence (given, used as is)"
+elif ! tests_on || [ ! -f "$conv_list" ] || [ ! -x "$conv_bin/convergence_runs" ]; then
+  convergence=$full_conv
+  log "the build tree has no convergence suite (WCBSMPM_BUILD_TESTS=OFF or not built): the report says 'not yet measured'"
+elif conv_fresh "$full_conv"; then
+  convergence=$full_conv
+  log "reuse  convergence studies (ctest -L convergence; every table newer than the suite's binaries)"
+  [ -f "$full_conv/main_job.json" ] && [ "$full_conv/main_job.json" -nt "$full_conv/claims_literature.json" ] ||
+    conv_record "$full_conv" full "The full convergence suite, written by \`ctest -L convergence\` before this job (claims_literature.json of $(date -u -r "$full_conv/claims_literature.json" +%Y-%m-%dT%H:%MZ)) and reused: every table is newer than the suite's binaries."
+elif [ $quick = 0 ]; then
+  convergence=$full_conv
+  run_full_convergence
+elif conv_fresh "$reduced_conv"; then
+  convergence=$reduced_conv
+  log "reuse  reduced convergence studies (every table newer than the suite's binaries)"
+else
+  convergence=$reduced_conv
+  run_reduced_convergence
+fi
+
 log "cost benchmark (serial; run alone after the cases)"
 mkdir -p "$out/bench"
 bench_stamp=$(echo "$solver_hash $quick" | sha256sum | cut -c1-32)
@@ -255,14 +340,17 @@ snapshot() {
   done
   echo "$1/snapshots/missing_t$2.csv"
 }
-# The grid study's finest Δ: its Fig. 4 gets the ±U bars (quick mode: 0.01 m, short runs only, no Fig. 4).
+# The grid study's finest Δ: its Figs. 4 and 5 get the ±U bars and bands (quick mode: 0.01 m, short runs only, no
+# Fig. 4 or 5 at that Δ).
 unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/front_uncertainty.csv")
+gauge_unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/gauge_uncertainty.csv")
 for cell in $cells; do
   r="$out/runs/dambreak_q1_d$cell $out/runs/dambreak_q2_d$cell $out/runs/dambreak_q3_d$cell"
-  unc=""
+  unc="" gauge_unc=""
   [ "$cell" = "$unc_cell" ] && unc="; unc='$out/figures/data/front_uncertainty.csv'"
+  [ "$cell" = "$gauge_unc_cell" ] && gauge_unc="; unc='$out/figures/data/gauge_uncertainty.csv'"
   fig "fig4_front_d$cell" fig4_front.gp "runs='$r'; orders='1 2 3'$unc"
-  fig "fig5_gauges_d$cell" fig5_gauges.gp "runs='$r'; orders='1 2 3'"
+  fig "fig5_gauges_d$cell" fig5_gauges.gp "runs='$r'; orders='1 2 3'$gauge_unc"
   files=""
   for q in 1 2 3; do for t in 0.32 0.41 0.46; do files+="$(snapshot "$out/runs/dambreak_q${q}_d$cell" $t) "; done; done
   fig "fig6_snapshots_d$cell" fig6_snapshots.gp "files='$files'; orders='1 2 3'; times='0.32 0.41 0.46'; cell='$cell'"
@@ -271,7 +359,7 @@ done
 if [ -f "$convergence/wave_q1_uniform_ppc2/displacement_T4.csv" ]; then
   fig fig_convergence fig_convergence.gp "conv='$convergence'"
 else
-  log "no convergence tables in $convergence: the report says 'not yet measured' (run ctest -L convergence)"
+  log "no convergence tables in $convergence: the report says 'not yet measured'"
 fi
 if [ "$(wc -l < "$out/figures/data/sensitivity.csv")" -gt 2 ]; then
   fig fig_sensitivity fig_sensitivity.gp "data='$out/figures/data/sensitivity.csv'"

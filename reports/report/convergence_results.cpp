@@ -17,6 +17,7 @@ ConvergenceResults load_convergence(const fs::path& folder) {
   ConvergenceResults r;
   r.folder = folder;
   r.literature_claims = nullptr;
+  r.main_job = nullptr;
   if (folder.empty() || !fs::is_directory(folder)) return r;
   for (const auto& study : fs::directory_iterator(folder)) {
     if (!study.is_directory()) continue;
@@ -54,15 +55,17 @@ ConvergenceResults load_convergence(const fs::path& folder) {
     return a.study != b.study ? a.study < b.study : a.quantity < b.quantity;
   });
   r.measured = !r.tables.empty();
-  const fs::path claims = folder / "claims_literature.json";
-  if (fs::exists(claims)) {
-    std::ifstream in(claims);
+  auto read = [&](const fs::path& file, nlohmann::json& into) {
+    if (!fs::exists(file)) return;
+    std::ifstream in(file);
     try {
-      r.literature_claims = nlohmann::json::parse(in);
+      into = nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
-      r.unreadable.push_back(claims.string() + ": " + e.what());
+      r.unreadable.push_back(file.string() + ": " + e.what());
     }
-  }
+  };
+  read(folder / "claims_literature.json", r.literature_claims);
+  read(folder / "main_job.json", r.main_job);
   return r;
 }
 
@@ -86,7 +89,13 @@ nlohmann::json to_json(const ConvergenceResults& r) {
           {"status", r.measured ? "measured" : "not yet measured (run ctest -L convergence)"},
           {"tables", tables},
           {"literature_claims", r.literature_claims},
+          {"main_job", r.main_job},
           {"unreadable", r.unreadable}};
+}
+
+bool is_reduced(const nlohmann::json& convergence) {
+  const auto& m = convergence.contains("main_job") ? convergence["main_job"] : nlohmann::json();
+  return m.is_object() && m.value("study", "") == "reduced";
 }
 
 }  // namespace wcbsmpm::report

@@ -1,6 +1,7 @@
 // Implementation of html_report.hpp: one function per section of the page.
 #include "report/html_report.hpp"
 
+#include "report/convergence_results.hpp"
 #include "report/text_format.hpp"
 
 #include <fmt/format.h>
@@ -159,6 +160,9 @@ std::string claims(const json& d) {
   if (!lit.is_array()) {
     s += "<p>Not yet measured (run <code>ctest -L convergence</code>).</p>\n";
   } else {
+    if (is_reduced(d["convergence"]))
+      s += "<p><strong>Judged on the reduced convergence study of this report</strong> (three coarsest levels; see "
+           "<a href=\"#convergence\">Convergence</a>), not on the full suite's levels.</p>\n";
     s += "<table id=\"literature-claims\">\n<tr><th>claim</th><th>statement</th><th>verdict</th><th>numbers</th></tr>\n";
     for (const auto& c : lit)
       s += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", esc(c["id"]), esc(c["statement"]),
@@ -320,6 +324,9 @@ std::string convergence(const json& d) {
   s += fmt::format("<p>Tables of <code>ctest -L convergence</code> (from <code>{}</code>): error per level with the pairwise "
                    "observed order in brackets; last row: least-squares order over the finest levels.</p>\n",
                    esc(str(c["folder"])));
+  if (c["main_job"].is_object())
+    s += fmt::format("<p{}>{}</p>\n", is_reduced(c) ? " class=\"reduced-study\"" : "",
+                     inline_markdown_to_html(str(c["main_job"]["description"])));
   for (const auto& u : c["unreadable"]) s += "<p class=\"small\">Not read: " + esc(str(u)) + "</p>\n";
   s += figures(d, "fig_convergence", "", "");
   std::map<std::string, std::vector<const json*>> by_study;

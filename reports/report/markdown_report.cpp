@@ -1,6 +1,7 @@
 // Implementation of markdown_report.hpp.
 #include "report/markdown_report.hpp"
 
+#include "report/convergence_results.hpp"
 #include "report/text_format.hpp"
 
 #include <fmt/format.h>
@@ -84,8 +85,9 @@ std::string render_markdown(const json& d) {
   }
   if (d["literature_claims"].is_array())
     for (const auto& cl : d["literature_claims"])
-      s += fmt::format("| {} {} | **{}** | {} |\n", cl["id"].get<std::string>(), md_cell(cl["statement"]),
-                       cl["verdict"].get<std::string>(), md_cell(cl["summary"]));
+      s += fmt::format("| {} {} | **{}** | {}{} |\n", cl["id"].get<std::string>(), md_cell(cl["statement"]),
+                       cl["verdict"].get<std::string>(), md_cell(cl["summary"]),
+                       is_reduced(d["convergence"]) ? " (judged on the reduced convergence study: see Convergence)" : "");
   s += "\n## Where the solver and the paper or the experiment disagree\n\n";
   for (const auto& f : d["findings"]) s += "* " + f.get<std::string>() + "\n";
   if (d["findings"].empty()) s += "* nothing: every claim and check holds\n";
@@ -107,6 +109,8 @@ std::string render_markdown(const json& d) {
   if (d["convergence"]["tables"].empty()) {
     s += "Not yet measured (run `ctest -L convergence`).\n";
   } else {
+    if (d["convergence"]["main_job"].is_object())
+      s += d["convergence"]["main_job"]["description"].get<std::string>() + "\n\n";
     s += "| study | quantity | levels | finest error | least-squares order |\n|---|---|---|---|---|\n";
     for (const auto& t : d["convergence"]["tables"])
       s += fmt::format("| {} | {} | {} | {} | {} |\n", t["study"].get<std::string>(), t["quantity"].get<std::string>(), t["h"].size(),

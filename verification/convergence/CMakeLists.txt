@@ -15,11 +15,16 @@ set(_column ${WCBSMPM_CASES_DIR}/hydrostatic_column.toml)
 # convergence_study(NAME ARGS...): one run of `convergence_runs ARGS --out runs/convergence/NAME`.
 # All studies set up the one fixture convergence_studies: gtest_discover_tests
 # would split a list of fixture names into separate property arguments.
+# Each study is also listed as "NAME ARGS..." in studies.txt here, from which reports/generate_report.sh --quick
+# runs its reduced study (convergence_runs ARGS --coarsest 3).
+set(_studies "")
 function(convergence_study name)
   add_test(NAME convergence.run.${name}
     COMMAND convergence_runs ${ARGN} --out ${_runs}/${name} --threads 1)
   set_tests_properties(convergence.run.${name} PROPERTIES
     FIXTURES_SETUP convergence_studies LABELS convergence PROCESSORS 1 ENVIRONMENT OMP_NUM_THREADS=1)
+  list(JOIN ARGN " " _args)
+  set(_studies "${_studies}${name} ${_args}\n" PARENT_SCOPE)
 endfunction()
 
 # 1. Acoustic standing wave, small amplitude (A/c = 1e-7), N = 32 … 256, CFL 0.1,
@@ -51,6 +56,10 @@ convergence_study(hydrostatic_q1_uniform_ppc2 ${_hydro} --order 1 --start tait)
 convergence_study(hydrostatic_q2_uniform_ppc2 ${_hydro} --order 2 --start tait)
 convergence_study(hydrostatic_q3_uniform_ppc2 ${_hydro} --order 3 --start tait)
 convergence_study(hydrostatic_q3_gauss_ppc2 ${_hydro} --order 3 --start tait --placement gauss)
+
+# Written only when the list changes (the main job reruns its reduced study when this file is newer than its tables).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/studies.txt.new "${_studies}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/studies.txt.new ${CMAKE_CURRENT_BINARY_DIR}/studies.txt COPYONLY)
 
 # The helpers are checked before they judge anything.
 wcbsmpm_gtest(convergence_study_test convergence convergence_study_test.cpp)

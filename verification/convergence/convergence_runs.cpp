@@ -9,9 +9,11 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -45,6 +47,7 @@ struct Options {
   double cfl = 0.1;
   int check_level = 0;      // rerun this level at cfl/2 (0: none)
   int fit_levels = 3;       // levels in the least-squares order written to the tables
+  int coarsest = 0;         // run only this many of the coarsest levels (0: all; the main job's reduced study)
   int reference_cells = 0;  // 0: the linear exact solution; else the Lagrangian1D reference with this many cells
   bool verbose = false;
 };
@@ -193,6 +196,9 @@ int main(int argc, char** argv) {
     sub->add_option("--ppc", o.ppc, "particles per cell per axis");
     sub->add_option("--threads", o.threads, "OpenMP threads");
     sub->add_option("--fit-levels", o.fit_levels, "levels in the least-squares order of the tables");
+    sub->add_option("--coarsest", o.coarsest,
+                    "run only this many of the coarsest levels (0: all), e.g. 3 drops the finest of four")
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--placement", o.placement, "block[0].placement: uniform (the paper) or gauss (the q = 3 fix)");
     sub->add_flag("--verbose", o.verbose, "print each level's errors on stderr");
   }
@@ -215,6 +221,18 @@ int main(int argc, char** argv) {
   hydro->add_option("--start", start, "tait: exact Tait column; case: the case file's linear hydrostatic start")
       ->check(CLI::IsMember({"tait", "case"}));
   CLI11_PARSE(app, argc, argv);
+  // The coarsest levels: the smallest N of the wave, the largest Δ of the column (the lists keep their order).
+  if (o.coarsest > 0) {
+    auto keep = [&](auto& list, auto coarser) {
+      auto sorted = list;
+      std::sort(sorted.begin(), sorted.end(), coarser);
+      if (sorted.size() <= static_cast<std::size_t>(o.coarsest)) return;
+      const auto finest_kept = sorted[static_cast<std::size_t>(o.coarsest) - 1];
+      std::erase_if(list, [&](const auto& v) { return coarser(finest_kept, v); });
+    };
+    keep(o.levels, std::less<int>());
+    keep(cells, std::greater<double>());
+  }
   try {
     if (wave->parsed()) {
       if (o.tags.size() != o.fractions.size()) throw std::invalid_argument("--tags and --times differ in length");

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -28,6 +29,16 @@ constexpr double faster_gain = 0.5;
 constexpr double no_gain = 0.2;
 // L1's criterion: at the finest level q = 2's error is at least 10× below q = 1's.
 constexpr double crossing_ratio = 10.0;
+
+// The levels N = L/Δ (L = 1 m) of a study, and "N = 32 … 256" for the texts: the main job's reduced study
+// (generate_report.sh --quick, the three coarsest levels) is judged by the same code.
+std::vector<int> levels_of(const std::string& study) {
+  const ConvergenceStudy table = load_study(study, "displacement_T4");
+  std::vector<int> n;
+  for (const double h : table.h()) n.push_back(static_cast<int>(std::lround(1.0 / h)));
+  return n;
+}
+std::string range_text(const std::vector<int>& n) { return fmt::format("N = {} … {}", n.front(), n.back()); }
 
 const char* verdict_name(int v) { return v > 0 ? "PASS" : v < 0 ? "FAIL" : "INCONCLUSIVE"; }
 int combine(const std::vector<int>& v) {
@@ -56,24 +67,25 @@ json claim_l1() {
   q2_bounded = max_q2 <= tol::crossing_q2_bound;
   q2_smaller = min_ratio >= crossing_ratio;
   const int v = !q1_defect ? 0 : (q2_bounded && q2_smaller ? 1 : -1);
-  numbers["N"] = {32, 64, 128, 256};
-  json check = {
-      {"scope", "standing wave, A/ω = L/64, ppc = 2, N = 32 … 256, t = T/4, T/2, T"},
-      {"verdict", verdict_name(v)},
-      {"counts", true},
-      {"detail", fmt::format("q = 1 errors grow with refinement: {}; q = 2 max error {:.3g} (bound {}); "
-                             "q1/q2 at N = 256 ≥ {:.3g} (criterion {})",
-                             q1_defect ? "yes" : "no", max_q2, tol::crossing_q2_bound, min_ratio, crossing_ratio)},
-      {"numbers", numbers}};
+  const std::vector<int> n = levels_of("crossing_q1_uniform_ppc2");
+  numbers["N"] = n;
+  json check = {{"scope", fmt::format("standing wave, A/ω = L/64, ppc = 2, {}, t = T/4, T/2, T", range_text(n))},
+                {"verdict", verdict_name(v)},
+                {"counts", true},
+                {"detail", fmt::format("q = 1 errors grow with refinement: {}; q = 2 max error {:.3g} (bound {}); "
+                                       "q1/q2 at N = {} ≥ {:.3g} (criterion {})",
+                                       q1_defect ? "yes" : "no", max_q2, tol::crossing_q2_bound, n.back(), min_ratio,
+                                       crossing_ratio)},
+                {"numbers", numbers}};
   return {
       {"id", "L1"},
       {"statement", "B-splines of order ≥ 2 remove the grid-crossing error of linear MPM (MPM literature; SPEC §3.3)."},
       {"criterion", fmt::format("Large-amplitude standing wave against the Lagrangian1D reference. PASS if the q = 1 "
                                 "error does not fall with refinement (order ≤ {} over the finest 3 levels, every "
                                 "quantity and time) while every q = 2 error stays ≤ {} and is ≥ {}× below q = 1 at "
-                                "N = 256; FAIL if q = 1 shows the defect and q = 2 does not meet both; "
+                                "N = {}; FAIL if q = 1 shows the defect and q = 2 does not meet both; "
                                 "INCONCLUSIVE if q = 1 does not show it.",
-                                tol::crossing_q1_max_order, tol::crossing_q2_bound, crossing_ratio)},
+                                tol::crossing_q1_max_order, tol::crossing_q2_bound, crossing_ratio, n.back())},
       {"verdict", verdict_name(v)},
       {"summary", check["detail"]},
       {"checks", json::array({check})}};
@@ -92,7 +104,8 @@ json l2_check(const std::string& scope, const std::vector<std::string>& studies)
     }
     for (std::size_t i = 0; i + 1 < orders.size(); ++i)
       smallest_gain = std::min(smallest_gain, orders[i + 1] - orders[i]);
-    numbers[t] = {{"orders_q1_q2_q3", orders}, {"errors_at_N256_q1_q2_q3", finest}};
+    numbers[t] = {{"orders_q1_q2_q3", orders},
+                  {fmt::format("errors_at_N{}_q1_q2_q3", levels_of(studies[0]).back()), finest}};
   }
   numbers["studies"] = studies;
   const int v = smallest_gain >= faster_gain ? 1 : smallest_gain <= no_gain ? -1 : 0;
@@ -117,14 +130,18 @@ json claim_l2() {
     v.push_back(s == "PASS" ? 1 : s == "FAIL" ? -1 : 0);
   }
   const int verdict = combine(v);
+  // The levels of the least-squares orders: the finest tol::finest_levels.
+  std::vector<int> fit_levels = levels_of("wave_q1_uniform_ppc2");
+  fit_levels.erase(fit_levels.begin(),
+                   fit_levels.end() - static_cast<std::ptrdiff_t>(std::min(fit_levels.size(), tol::finest_levels)));
   return {
       {"id", "L2"},
       {"statement",
        "Higher-order B-splines converge faster (MPM literature; the paper: accuracy improves with order)."},
-      {"criterion", fmt::format("Observed orders (least squares, N = 64 … 256) of displacement at T/4 and T, velocity "
+      {"criterion", fmt::format("Observed orders (least squares, {}) of displacement at T/4 and T, velocity "
                                 "and pressure at T/4. PASS if each step q → q+1 gains ≥ {} in every quantity; FAIL if "
                                 "some step gains ≤ {}; INCONCLUSIVE otherwise.",
-                                faster_gain, no_gain)},
+                                range_text(fit_levels), faster_gain, no_gain)},
       {"verdict", verdict_name(verdict)},
       {"summary", fmt::format("paper configuration: {}; with the q = 3 fix: {}", std::string(paper["verdict"]),
                               std::string(fixed["verdict"]))},

@@ -3,9 +3,17 @@
 
 #include "reference_table.hpp"
 
+#include <cstdlib>
+
 namespace wcbsmpm::verification {
 
-std::filesystem::path convergence_folder() { return std::filesystem::path(WCBSMPM_RUNS_DIR) / "convergence"; }
+// WCBSMPM_CONVERGENCE_DIR: the main job's reduced study (reports/generate_report.sh --quick) judges L1 and L2 on
+// its own folder; ctest does not set it.
+std::filesystem::path convergence_folder() {
+  const char* dir = std::getenv("WCBSMPM_CONVERGENCE_DIR");
+  if (dir != nullptr && *dir != '\0') return dir;
+  return std::filesystem::path(WCBSMPM_RUNS_DIR) / "convergence";
+}
 
 std::filesystem::path study_folder(const std::string& study) { return convergence_folder() / study; }
 

@@ -9,7 +9,8 @@
 
 namespace wcbsmpm::verification {
 
-/// ${WCBSMPM_RUNS_DIR}/convergence: the studies' folders, the claims and the tables.
+/// ${WCBSMPM_RUNS_DIR}/convergence: the studies' folders, the claims and the tables; the environment variable
+/// WCBSMPM_CONVERGENCE_DIR, if set and not empty, instead.
 std::filesystem::path convergence_folder();
 
 /// Folder of one study, e.g. "wave_q2_uniform_ppc2".

@@ -11,10 +11,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -39,6 +43,13 @@ const json& metrics() {
 
 std::string fmt_label(int order, const std::string& name) { return "q = " + std::to_string(order) + ", " + name; }
 std::string fmt_id(const std::string& prefix, int order) { return "id=\"" + prefix + std::to_string(order) + "\""; }
+
+// A cell size as the driver names it in run folders and figure stems (0.04, 0.005).
+std::string fmt_cell(double cell) {
+  std::ostringstream o;
+  o << cell;
+  return o.str();
+}
 
 bool close(double a, double b) { return std::abs(a - b) <= copy_tolerance * std::max({1.0, std::abs(a), std::abs(b)}); }
 
@@ -360,6 +371,119 @@ TEST(ReportGridStudy, ReportMdHasTheSectionWithAGciTableRowPerOrderAndSrq) {
     for (const auto& e : o["quantities"])
       EXPECT_NE(table.find("| " + e["name"].get<std::string>() + " | " + e["unit"].get<std::string>() + " |"), std::string::npos)
           << e["name"];
+  }
+}
+
+
+// ---- every convergence result in the main job (issue 16, item 4) ---------------------------------------------
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+TEST(ReportConvergence, NoSectionSaysNotYetMeasured) {
+  // The job runs the convergence studies it reports (quick mode: the reduced study), so on a fresh tree too.
+  for (const char* page : {"index.html", "report.md"}) {
+    SCOPED_TRACE(page);
+    EXPECT_EQ(lower(rt::read_text(rt::report_dir() / page)).find("not yet measured"), std::string::npos);
+  }
+  const json& c = metrics()["convergence"];
+  EXPECT_EQ(c["status"], "measured");
+  EXPECT_TRUE(c["unreadable"].empty()) << c["unreadable"].dump();
+  ASSERT_TRUE(metrics()["literature_claims"].is_array());
+  std::set<std::string> ids;
+  for (const auto& l : metrics()["literature_claims"]) ids.insert(l["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::set<std::string>{"L1", "L2"}));
+}
+
+TEST(ReportConvergence, EveryStudyOfTheSuiteHasItsTablesAndTheReportSaysWhichStudyItIs) {
+  const json& c = metrics()["convergence"];
+  // The suite's study list (verification/convergence/CMakeLists.txt writes it beside the binaries).
+  std::ifstream list(fs::path(WCBSMPM_BUILD_DIR) / "verification" / "convergence" / "studies.txt");
+  ASSERT_TRUE(list.good());
+  std::set<std::string> studies, reported;
+  for (std::string line; std::getline(list, line);)
+    if (!line.empty()) studies.insert(line.substr(0, line.find(' ')));
+  for (const auto& t : c["tables"]) reported.insert(t["study"].get<std::string>());
+  EXPECT_EQ(reported, studies);
+  ASSERT_TRUE(c["main_job"].is_object()) << "main_job.json: the job records which study it reports";
+  const std::string study = c["main_job"]["study"], description = c["main_job"]["description"];
+  ASSERT_TRUE(study == "full" || study == "reduced") << study;
+  const std::string html = rt::read_text(rt::report_dir() / "index.html");
+  const std::string md = rt::read_text(rt::report_dir() / "report.md");
+  EXPECT_NE(md.find(description), std::string::npos);
+  if (study == "reduced") {
+    // The reduced study: the three coarsest levels of every study, said so on both pages and at L1, L2.
+    EXPECT_EQ(metrics()["generated"]["mode"], "quick");
+    for (const auto& t : c["tables"]) EXPECT_EQ(t["h"].size(), 3u) << t["study"] << "/" << t["quantity"];
+    EXPECT_NE(description.find("3 coarsest levels"), std::string::npos);
+    EXPECT_NE(html.find("class=\"reduced-study\""), std::string::npos);
+    EXPECT_NE(html.find("Judged on the reduced convergence study"), std::string::npos);
+    EXPECT_NE(md.find("(judged on the reduced convergence study: see Convergence)"), std::string::npos);
+  } else {
+    for (const auto& t : c["tables"]) EXPECT_GE(t["h"].size(), 4u) << t["study"] << "/" << t["quantity"];
+  }
+}
+
+// ---- Fig. 5's uncertainty band (issue 16, item 3) ---------------------------------------------------------------
+
+TEST(ReportGaugeUncertainty, TheBandIsTheFinestRunsGaugeValuesWithANonNegativeU) {
+  const fs::path csv = rt::report_dir() / "figures" / "data" / "gauge_uncertainty.csv";
+  ASSERT_TRUE(fs::exists(csv));
+  const auto order = v::read_column(csv.string(), "order"), cell = v::read_column(csv.string(), "cell_m");
+  const auto t = v::read_column(csv.string(), "T_star"), h = v::read_column(csv.string(), "H_star");
+  const auto u = v::read_column(csv.string(), "U");
+  ASSERT_FALSE(order.empty());
+  for (const double x : u) EXPECT_GE(x, 0.0);
+  // Each row's H* is the finest run's own probe reading at that T*: look it up in the run's probes.csv.
+  std::ifstream runs(rt::report_dir() / "validation" / "grid_study_runs.txt");
+  std::map<std::string, fs::path> finest;  // "q,cell" → run folder
+  for (std::string folder; std::getline(runs, folder);) {
+    const json m = rt::read_json(fs::path(folder) / "manifest.json");
+    finest[std::to_string(m["case"]["basis"]["order"].get<int>()) + "," +
+           fmt_cell(m["case"]["domain"]["cell"].get<double>())] = folder;
+  }
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, v::ReferenceSeries> probes;  // "q,cell,gauge" → the finest run's H* series
+  std::size_t checked = 0;
+  for (std::size_t i = 0; std::getline(in, line); ++i) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+    ASSERT_EQ(fields.size(), 6u) << line;
+    const std::string name = fields[2];
+    const std::string key = std::to_string(static_cast<int>(order[i])) + "," + fmt_cell(cell[i]);
+    ASSERT_TRUE(finest.count(key)) << key;
+    if (!probes.count(key + "," + name))
+      probes[key + "," + name] = v::read_two_column_table((finest[key] / "probes.csv").string(), "T_star", "H_" + name);
+    const auto& probe = probes[key + "," + name];
+    const auto at = std::find_if(probe.t_star.begin(), probe.t_star.end(),
+                                 [&](double x) { return std::abs(x - t[i]) <= 1e-5 * std::max(1.0, x); });
+    // 1e-5: the CSV prints T* and H* with 6 significant digits (relative 5e-6 rounding).
+    ASSERT_NE(at, probe.t_star.end()) << key << " " << name << " T* = " << t[i];
+    EXPECT_NEAR(h[i], probe.value[static_cast<std::size_t>(at - probe.t_star.begin())], 1e-5 * std::max(1.0, h[i]));
+    ++checked;
+  }
+  EXPECT_EQ(checked, order.size());
+}
+
+TEST(ReportGaugeUncertainty, Fig5HasTheBandExactlyAtTheStudysFinestCell) {
+  // Quick mode: the study's finest grid (0.01 m, runs to T* = 2.86) is not a Δ the figures are drawn at, so no
+  // Fig. 5 has a band; the full report draws it at Δ = 0.005 m.
+  const fs::path csv = rt::report_dir() / "figures" / "data" / "gauge_uncertainty.csv";
+  const auto cell = v::read_column(csv.string(), "cell_m");
+  ASSERT_FALSE(cell.empty());
+  const std::string finest = fmt_cell(*std::min_element(cell.begin(), cell.end()));
+  for (const auto& f : metrics()["figures"]) {
+    const std::string stem = f["stem"];
+    if (stem.rfind("fig5_gauges_d", 0) != 0) continue;
+    SCOPED_TRACE(stem);
+    const bool at_finest = stem == "fig5_gauges_d" + finest;
+    EXPECT_EQ(f["command"].get<std::string>().find("gauge_uncertainty.csv") != std::string::npos, at_finest);
+    EXPECT_EQ(f["caption"].get<std::string>().find("H* ± U of the grid study") != std::string::npos, at_finest);
   }
 }
 
