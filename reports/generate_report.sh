@@ -2,8 +2,9 @@
 # Builds the solver, runs the validation cases (reusing fresh outputs), and writes the validation report.
 #
 # Usage: reports/generate_report.sh [--quick] [--out DIR] [--jobs N] [--build DIR] [--no-build] [--convergence DIR]
-#   --quick        Δ = 0.04 m to T* = 8, a reduced grid study (to t = 0.5 s) and a short benchmark: 70 s once
-#                  built (2026-12-18, 2 cores with other jobs at load 1.3–1.9; 109 s at load 4–5)
+#   --quick        Δ = 0.04 m to T* = 8, a reduced grid study (to t = 0.5 s), the reduced convergence study and a
+#                  short benchmark: about 80 s once built on a quiet machine (70 s without the convergence study at
+#                  load 1.3–1.9; 110–142 s with it at load 4–5, 2026-12-18)
 #   --out          output folder (default: report/ at the repository root)
 #   --jobs         cases run at once, one thread each (default 2, the machine's cores)
 #   --build        build tree (default build/release, configured by `cmake --preset release`)
