@@ -18,7 +18,8 @@ add_library(wcbsmpm_validation STATIC
   validation/grid_convergence.cpp
   validation/validation_uncertainty.cpp
   validation/dambreak_quantities.cpp
-  validation/grid_study.cpp)
+  validation/grid_study.cpp
+  validation/impact_pressure.cpp)
 target_include_directories(wcbsmpm_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # wcbsmpm_verification_support is defined in verification/ (added later); the name resolves at generate time.
 target_link_libraries(wcbsmpm_validation

@@ -264,6 +264,39 @@ out=$OUT/pressure_S2_percentiles.csv
     awk -v T="$TFMT" -v V="$VFMT" '{ printf T "," V "," V "," V "\n", $1, $2, $3, $4 }' "$TMP/p.dat"
 } > "$out"
 
+# --- peak pressure per sensor, percentiles over 100 runs (Table 2) ---------------
+KF=$RAW/pressure/Lobovsky2014_Table2_H300_peak_pressure_percentiles.txt
+[ -f "$KF" ] || die "$KF not found"
+# Raw rows: z_mm median_mbar p2.5_mbar p97.5_mbar, one per sensor, z increasing (S1 ... S4). Checked here: four
+# numbers, p2.5 <= median <= p97.5, four rows. P* = p/(rho g H) with rho g H = 997*9.81*0.3 Pa = 29.34171 mbar,
+# the normalisation the transcription's own script uses.
+awk '
+    function isnum(s) { return s ~ /^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$/ }
+    /^#/ { next }
+    /^[ \t\r]*$/ { next }
+    {
+        if (NF != 4 || !isnum($1) || !isnum($2) || !isnum($3) || !isnum($4)) { printf "error: peak line %d: not four numbers\n", NR > "/dev/stderr"; exit 1 }
+        if (!($3 + 0 <= $2 + 0 && $2 + 0 <= $4 + 0)) { printf "error: peak line %d: not p2.5 <= median <= p97.5\n", NR > "/dev/stderr"; exit 1 }
+        n++; print "S" n, $1, $2, $3, $4
+    }
+    END { if (n != 4) { printf "error: %d peak rows, expected 4 (S1-S4)\n", n > "/dev/stderr"; exit 1 } }' "$KF" > "$TMP/peaks.dat"
+out=$OUT/pressure_peak_percentiles.csv
+{
+    echo "# Lobovský et al. (2014), H = 300 mm dam break: peak pressure of the first impact per sensor, percentiles over 100 runs"
+    citation
+    echo "# Table: Table 2 of the paper, H = 300 mm series; sensors S1-S4 on the downstream wall (x = 1.610 m), centre line,"
+    echo "#   at z = 3, 15, 30, 80 mm above the bed, sensing face 4.2 mm."
+    echo "# Derived from: the transcription in the public repository wi-re/warpSPH (scripts/probe_acsphDambreakLobovsky.py"
+    echo "#   @ b471cf92, list _LOBOVSKY_MBAR), file Lobovsky2014_Table2_H300_peak_pressure_percentiles.txt; NOT checked"
+    echo "#   against the paper itself."
+    echo "# Derivation: mbar values unchanged; P* = p/(rho g H) with rho g H = 997*9.81*0.3 Pa = 29.34171 mbar (water at"
+    echo "#   about 25 C, the normalisation of the transcription's own script)."
+    echo "# Uncertainty: the percentiles are the run-to-run scatter of the peak over the 100 repetitions."
+    echo "# columns: sensor = name [-]; z_mm = height of the sensor's centre above the bed [mm]; peak_median_mbar, peak_p2_5_mbar, peak_p97_5_mbar = median, 2.5 % and 97.5 % percentiles of the peak pressure [mbar]; P_star_median, P_star_p2_5, P_star_p97_5 = the same divided by rho g H [-]"
+    echo "sensor,z_mm,peak_median_mbar,peak_p2_5_mbar,peak_p97_5_mbar,P_star_median,P_star_p2_5,P_star_p97_5"
+    awk -v V="$VFMT" '{ k = 29.34171; printf "%s," V "," V "," V "," V "," V "," V "," V "\n", $1, $2, $3, $4, $5, $3 / k, $4 / k, $5 / k }' "$TMP/peaks.dat"
+} > "$out"
+
 for f in "$OUT"/*.csv; do mv "$f" "$DEST/"; done
 
 # --- summary for ../README.md ------------------------------------------------------

@@ -80,6 +80,9 @@ RunSettings settings_from_case(const json& c) {
   s.has_gate = c.contains("gate");
   if (s.has_gate) s.gate_speed_m_per_s = number(c, {"gate", "speed"}, where);
   s.sound_speed_m_per_s = number(c, {"fluid", "c"}, where);
+  if (c["fluid"].contains("rho0")) s.rho0_kg_per_m3 = number(c, {"fluid", "rho0"}, where);
+  if (c.contains("gravity") && c["gravity"].is_array() && c["gravity"].size() > 1 && c["gravity"][1].is_number())
+    s.gravity_m_per_s2 = std::abs(c["gravity"][1].get<double>());
   const json& time = at(c, {"time"}, where);
   if (time.contains("dt")) s.fixed_dt_s = number(time, {"dt"}, where + " time");
   if (time.contains("cfl")) s.cfl = number(time, {"cfl"}, where + " time");

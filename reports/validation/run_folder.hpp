@@ -24,6 +24,8 @@ struct RunSettings {
   bool has_gate = false;          ///< a [gate] table exists
   double gate_speed_m_per_s = 0;  ///< case.gate.speed (0: instantaneous removal)
   double sound_speed_m_per_s = 0; ///< case.fluid.c
+  double rho0_kg_per_m3 = 1000.0; ///< case.fluid.rho0
+  double gravity_m_per_s2 = 9.81; ///< |case.gravity[1]|
   double fixed_dt_s = 0.0;        ///< case.time.dt, 0 if the run is CFL-controlled
   double cfl = 0.0;               ///< case.time.cfl, 0 if the run has a fixed Δt
   double front_gap_cells = 0.0;   ///< case.probes.front_gap_cells

@@ -4,6 +4,7 @@
 #include "validation/dambreak_metrics.hpp"
 #include "validation/experiment.hpp"
 #include "validation/grid_study.hpp"
+#include "validation/impact_pressure.hpp"
 #include "validation/run_folder.hpp"
 #include "wcbsmpm/output.hpp"
 
@@ -214,6 +215,31 @@ int main(int argc, char** argv) {
       g["reference_dir"] = reference_dir;
       wcbsmpm::write_file_atomically(fs::path(out_dir) / "grid_study.json", g.dump(2) + "\n");
       wcbsmpm::write_file_atomically(fs::path(out_dir) / "grid_study.md", v::grid_study_markdown(*study));
+    }
+    // The wall pressure sensors of the runs that have them (issue 18): impact_pressure.json and .md.
+    std::vector<v::ImpactRow> impacts;
+    const std::string reference_pressure = reference_dir + "/lobovsky2014_h300";
+    const auto band = wcbsmpm::verification::read_pressure_band(reference_pressure + "/pressure_S2_percentiles.csv");
+    const auto peaks = v::read_peak_percentiles(reference_pressure + "/pressure_peak_percentiles.csv");
+    for (const auto& r : data) {
+      const v::PressureRecord record = v::load_pressure_record(r.folder);
+      if (record.t_star.empty()) continue;
+      const auto wall = r.gauges.find(v::ImpactDefinitions{}.wall_gauge);
+      const std::vector<double> none;
+      v::ImpactRow row{r.label, r.settings.order, r.settings.cell_m, {}};
+      row.metrics = v::impact_metrics(record, r.settings.cell_m, r.settings.h0_m, r.settings.gravity_m_per_s2,
+                                      r.settings.rho0_kg_per_m3, wall != r.gauges.end() ? wall->second.t_star : none,
+                                      wall != r.gauges.end() ? wall->second.value : none, band, peaks);
+      impacts.push_back(std::move(row));
+    }
+    if (!impacts.empty()) {
+      nlohmann::json p;
+      p["tool"] = "wcbsmpm-validate";
+      for (const auto& row : impacts)
+        p["runs"].push_back({{"label", row.label}, {"order", row.order}, {"cell_m", row.cell_m},
+                             {"impact", v::to_json(row.metrics)}});
+      wcbsmpm::write_file_atomically(fs::path(out_dir) / "impact_pressure.json", p.dump(2) + "\n");
+      wcbsmpm::write_file_atomically(fs::path(out_dir) / "impact_pressure.md", v::impact_markdown(impacts));
     }
     if (!quiet)
       for (const auto& cl : claims) fmt::print("{} {}: {}\n", cl.id, v::to_string(cl.verdict), cl.summary);

@@ -43,6 +43,11 @@ wcbsmpm_gtest(dambreak_validation_test validation dambreak_validation_test.cpp)
 target_link_libraries(dambreak_validation_test PRIVATE wcbsmpm_validation)
 gtest_discover_tests(dambreak_validation_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_d002)
 
+# The pressure sensors S1-S4 of the three runs against Lobovský's Table 2 and Fig. 31 band (issue 18).
+wcbsmpm_gtest(impact_pressure_test validation impact_pressure_test.cpp)
+target_link_libraries(impact_pressure_test PRIVATE wcbsmpm_validation)
+gtest_discover_tests(impact_pressure_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_d002)
+
 # The ledger written by wcbsmpm-validate: a verdict for every claim, consistent with its checks.
 wcbsmpm_gtest(claims_ledger_test validation claims_ledger_test.cpp)
 target_compile_definitions(claims_ledger_test PRIVATE WCBSMPM_LEDGER_DIR="${validation_ledger_dir}")
