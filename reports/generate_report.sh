@@ -23,6 +23,8 @@
 # and the front RMS; the gauge window means and RMS need T* = 5.5–6 and the report marks them not given.
 # A case is re-run only if its inputs or the solver binary changed since its last completed run (a stamp
 # in each run folder).
+# The runs' wall pressure (pressure.csv, S1-S4) gives the impact-pressure section from validation/impact_pressure.json
+# and fig_pressure_s2 (Lobovský's Fig. 31) at Δ = 0.02 m (quick mode: 0.04 m).
 # Writes OUT/index.html, OUT/report.md, OUT/metrics.json, OUT/figures/, OUT/runs/, OUT/bench/, OUT/validation/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -41,7 +43,7 @@ while [ $# -gt 0 ]; do
     --build) build=$2; shift ;;
     --no-build) no_build=1 ;;
     --convergence) convergence=$2; shift ;;
-    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "generate_report.sh: unknown argument '$1' (see --help)" >&2; exit 1 ;;
   esac
   shift
@@ -370,6 +372,17 @@ if [ "$(wc -l < "$out/figures/data/grid_study.csv")" -gt 1 ]; then
     "data='$out/figures/data/grid_study.csv'; ext='$out/figures/data/grid_study_extrapolated.csv'"
 else
   log "no grid study in $out/validation/grid_study.json: no fig_grid_convergence"
+fi
+# Fig. 31 of Lobovský et al.: the S2 band and the simulated S2 per order at the cell wcbsmpm-report chose (Δ = 0.02 m
+# when every order ran there, quick mode 0.04 m), from figures/data/pressure_s2_files.csv (order,cell_m,file).
+pressure_list="$out/figures/data/pressure_s2_files.csv"
+if [ -f "$pressure_list" ] && [ "$(wc -l < "$pressure_list")" -gt 1 ]; then
+  pcell=$(awk -F, 'NR == 2 { print $2; exit }' "$pressure_list")
+  pfiles=$(awk -F, -v o="$out" 'NR > 1 { printf "%s%s/%s", (NR > 2 ? " " : ""), o, $3 }' "$pressure_list")
+  porders=$(awk -F, 'NR > 1 { printf "%s%s", (NR > 2 ? " " : ""), $1 }' "$pressure_list")
+  fig "fig_pressure_s2_d$pcell" fig_pressure_s2.gp "files='$pfiles'; orders='$porders'; cell='$pcell'"
+else
+  log "no impact pressure (validation/impact_pressure.json or the runs' pressure.csv): no fig_pressure_s2"
 fi
 
 log "report"

@@ -2,6 +2,7 @@
 #include "report/html_report.hpp"
 
 #include "report/convergence_results.hpp"
+#include "report/impact_pressure_section.hpp"
 #include "report/text_format.hpp"
 
 #include <fmt/format.h>
@@ -46,7 +47,7 @@ std::string header(const json& d) {
   s += "<nav><a href=\"#summary\">Summary</a><a href=\"#setup\">Set-up</a><a href=\"#claims\">Claims</a>"
        "<a href=\"#figures\">Figures</a><a href=\"#metrics\">Metrics</a><a href=\"#tolerances\">Tolerances</a>"
        "<a href=\"#sensitivity\">Sensitivity</a><a href=\"#convergence\">Convergence</a><a href=\"#grid-study\">Grid study</a>"
-       "<a href=\"#cost\">Cost</a>"
+       "<a href=\"#impact-pressure\">Impact pressure</a><a href=\"#cost\">Cost</a>"
        "<a href=\"#manifests\">Manifests</a></nav>\n";
   return s;
 }
@@ -410,6 +411,85 @@ std::string grid_study(const json& d) {
   return s;
 }
 
+std::string impact_pressure(const json& d) {
+  const json& p = d["impact_pressure"];
+  std::string s = "<h2 id=\"impact-pressure\">Impact pressure on the downstream wall (S1–S4)</h2>\n";
+  if (p["status"] != "measured")
+    return s + fmt::format("<p><strong>Not measured</strong>: {}.</p>\n", esc(p.value("why", std::string("?"))));
+  for (const auto& t : p["text"]) s += "<p>" + inline_markdown_to_html(t) + "</p>\n";
+  s += "<p class=\"small\">The tables as <code>wcbsmpm-validate</code> wrote them: <a href=\"validation/impact_pressure.md\">"
+       "validation/impact_pressure.md</a> (with the S2 history windows).</p>\n";
+  const char* sensors[] = {"S1", "S2", "S3", "S4"};
+  const json& t2 = p["reference"]["table2_p_star"];
+  const std::vector<std::string> labels = impact_run_labels(p);
+  s += "<h3>First-impact peaks P* per sensor against Table 2</h3>\n<table id=\"impact-peaks\"><tr><th rowspan=\"2\">run</th>"
+       "<th rowspan=\"2\">q</th><th rowspan=\"2\">Δ (m)</th>";
+  for (const char* n : sensors) s += fmt::format("<th colspan=\"2\">{}</th>", n);
+  s += "</tr>\n<tr>";
+  for (int i = 0; i < 4; ++i) s += "<th>raw</th><th>filtered</th>";
+  s += "</tr>\n<tr><td colspan=\"3\">Table 2: median [2.5 %, 97.5 %]</td>";
+  for (const char* n : sensors)
+    s += t2.contains(n) ? fmt::format("<td colspan=\"2\" class=\"n\">{} [{}, {}]</td>", num(t2[n]["median"], "{:.2f}"),
+                                      num(t2[n]["p2_5"], "{:.2f}"), num(t2[n]["p97_5"], "{:.2f}"))
+                        : "<td colspan=\"2\">—</td>";
+  s += "</tr>\n";
+  for (const auto& label : labels) {
+    const json& r = p["runs"][label];
+    s += fmt::format("<tr><td>{}</td><td>{}</td>{}", esc(label), r["order"].get<int>(), td_num(r["cell_m"], "{:g}"));
+    const json& m = r["impact"];
+    if (!m.value("present", false)) {
+      s += "<td colspan=\"8\" class=\"reported\">no pressure.csv</td></tr>\n";
+      continue;
+    }
+    for (const char* n : sensors) {
+      const json& x = m["sensors"][n];
+      const double f = number_or_nan(x["peak_filtered_p_star"]);
+      const bool above = t2.contains(n) && std::isfinite(f) && f > t2[n]["p97_5"].get<double>();
+      s += td_num(x["peak_raw_p_star"], "{:.2f}") +
+           fmt::format("<td class=\"n\">{}{}</td>", num(f, "{:.2f}"), above ? " <span class=\"FAIL\">above</span>" : "");
+    }
+    s += "</tr>\n";
+  }
+  s += "</table>\n";
+  s += "<h3>Impact time, S2 impulse and the late S1 check</h3>\n<table id=\"impact-time-impulse\"><tr><th>run</th><th>T_imp</th>"
+       "<th>experiment's T_imp range</th><th>in range</th><th>S2 impulse (Pa s)</th><th>median curve's (Pa s)</th>"
+       "<th>ratio</th><th>late S1 (Pa)</th><th>ρ0 g (h − z_S1) (Pa)</th><th>ratio</th><th>within 10 %</th></tr>\n";
+  for (const auto& label : labels) {
+    const json& r = p["runs"][label];
+    const json& m = r["impact"];
+    if (!m.value("present", false)) continue;
+    s += fmt::format("<tr><td>{}</td>{}<td class=\"n\">{}–{}</td><td>{}</td>{}{}{}{}{}{}<td>{}</td></tr>\n", esc(label),
+                     td_num(m["impact_t_star"], "{:.3f}"), num(m["band_impact_t_star"][0], "{:.3f}"),
+                     num(m["band_impact_t_star"][1], "{:.3f}"), r["s2"]["impact_in_band"].get<bool>() ? "yes" : "no",
+                     td_num(m["sensors"]["S2"]["impulse_pa_s"], "{:.0f}"), td_num(m["band_median_impulse_pa_s"], "{:.0f}"),
+                     td_num(r["s2"]["impulse_over_median"], "{:.2f}"), td_num(m["late_s1"]["pa"], "{:.0f}"),
+                     td_num(m["late_s1"]["hydrostatic_pa"], "{:.0f}"), td_num(m["late_s1"]["ratio"], "{:.2f}"),
+                     r["late_s1_within_tolerance"].is_boolean() ? (r["late_s1_within_tolerance"].get<bool>() ? "yes" : "no") : "—");
+  }
+  s += "</table>\n";
+  s += "<details><summary>S2 history against the band (filtered P*, means over T* windows)</summary>\n"
+       "<table id=\"impact-s2-history\"><tr><th>run</th><th>T* window</th><th>simulated</th><th>band 2.5 %</th>"
+       "<th>median</th><th>97.5 %</th><th>inside</th></tr>\n";
+  for (const auto& label : labels) {
+    const json& m = p["runs"][label]["impact"];
+    if (!m.value("present", false)) continue;
+    for (const auto& w : m["s2_history"])
+      s += fmt::format("<tr><td>{}</td><td>[{:g}, {:g})</td>{}{}{}{}<td>{}</td></tr>\n", esc(label), w["t_star"][0].get<double>(),
+                       w["t_star"][1].get<double>(), td_num(w["simulated"], "{:.3f}"), td_num(w["band"][0], "{:.3f}"),
+                       td_num(w["band"][1], "{:.3f}"), td_num(w["band"][2], "{:.3f}"), w["inside"].get<bool>() ? "yes" : "no");
+  }
+  s += "</table>\n</details>\n";
+  s += "<h3>Convergence of the S2 peak and impulse over Δ</h3>\n<table id=\"impact-convergence\"><tr><th>q</th><th>Δ (m)</th>"
+       "<th>S2 peak raw</th><th>S2 peak filtered</th><th>S2 impulse (Pa s)</th><th>impulse ÷ median curve's</th></tr>\n";
+  for (const auto& o : p["convergence"])
+    for (const auto& r : o["rows"])
+      s += fmt::format("<tr><td>{}</td>{}{}{}{}{}</tr>\n", o["order"].get<int>(), td_num(r["cell_m"], "{:g}"),
+                       td_num(r["s2_peak_raw_p_star"], "{:.2f}"), td_num(r["s2_peak_filtered_p_star"], "{:.2f}"),
+                       td_num(r["s2_impulse_pa_s"], "{:.0f}"), td_num(r["s2_impulse_over_median"], "{:.2f}"));
+  s += "</table>\n";
+  return s + figures(d, "fig_pressure_s2", "", "");
+}
+
 std::string cost(const json& d) {
   const json& c = d["cost"];
   std::string s = "<h2 id=\"cost\">Cost against the paper's Table 1</h2>\n";
@@ -462,7 +542,7 @@ std::string render_html(const json& d) {
   s += figures(d, "fig4", "Surge front (the paper's Fig. 4)", "fig4");
   s += figures(d, "fig5", "Water levels (the paper's Fig. 5)", "fig5");
   s += figures(d, "fig6", "Velocity snapshots (the paper's Fig. 6)", "fig6");
-  s += metrics(d) + tolerances(d) + sensitivity(d) + convergence(d) + grid_study(d) + cost(d) + manifests(d);
+  s += metrics(d) + tolerances(d) + sensitivity(d) + convergence(d) + grid_study(d) + impact_pressure(d) + cost(d) + manifests(d);
   return s + "</body>\n</html>\n";
 }
 

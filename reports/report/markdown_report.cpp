@@ -2,9 +2,13 @@
 #include "report/markdown_report.hpp"
 
 #include "report/convergence_results.hpp"
+#include "report/impact_pressure_section.hpp"
 #include "report/text_format.hpp"
 
 #include <fmt/format.h>
+
+#include <cmath>
+#include <vector>
 
 namespace wcbsmpm::report {
 
@@ -63,6 +67,67 @@ std::string grid_study_markdown(const json& g) {
   return s;
 }
 
+/// The impact-pressure section: its text, the peaks per sensor against Table 2, the impact time, impulse and late
+/// check per run, the convergence over Δ, and the figure.
+std::string impact_pressure_markdown(const json& d) {
+  const json& p = d["impact_pressure"];
+  std::string s = "\n## Impact pressure on the downstream wall (S1–S4)\n\n";
+  if (p["status"] != "measured") return s + "Not measured: " + p.value("why", std::string("?")) + ".\n";
+  for (const auto& t : p["text"]) s += t.get<std::string>() + "\n\n";
+  const char* sensors[] = {"S1", "S2", "S3", "S4"};
+  const json& t2 = p["reference"]["table2_p_star"];
+  const std::vector<std::string> labels = impact_run_labels(p);
+  s += "First-impact peaks P*, raw / filtered (*above*: over Table 2's 97.5 %):\n\n| run | q | Δ (m) |";
+  for (const char* n : sensors) s += fmt::format(" {} raw / filtered |", n);
+  s += "\n|---|---|---|---|---|---|---|\n| Table 2: median [2.5 %, 97.5 %] | | |";
+  for (const char* n : sensors)
+    s += t2.contains(n) ? fmt::format(" {} [{}, {}] |", num(t2[n]["median"], "{:.2f}"), num(t2[n]["p2_5"], "{:.2f}"),
+                                      num(t2[n]["p97_5"], "{:.2f}"))
+                        : " — |";
+  s += "\n";
+  for (const auto& label : labels) {
+    const json& r = p["runs"][label];
+    const json& m = r["impact"];
+    s += fmt::format("| {} | {} | {:g} |", label, r["order"].get<int>(), r["cell_m"].get<double>());
+    if (!m.value("present", false)) {
+      s += " no pressure.csv | | | |\n";
+      continue;
+    }
+    for (const char* n : sensors) {
+      const json& x = m["sensors"][n];
+      const double f = number_or_nan(x["peak_filtered_p_star"]);
+      const bool above = t2.contains(n) && std::isfinite(f) && f > t2[n]["p97_5"].get<double>();
+      s += fmt::format(" {} / {}{} |", num(x["peak_raw_p_star"], "{:.2f}"), num(f, "{:.2f}"), above ? " *above*" : "");
+    }
+    s += "\n";
+  }
+  s += "\n| run | T_imp (experiment) | S2 impulse (Pa s) | median curve's | ratio | late S1 (Pa) | ρ0 g (h − z_S1) (Pa) | ratio |\n"
+       "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& label : labels) {
+    const json& r = p["runs"][label];
+    const json& m = r["impact"];
+    if (!m.value("present", false)) continue;
+    s += fmt::format("| {} | {} ({}–{}) | {} | {} | {} | {} | {} | {} |\n", label, num(m["impact_t_star"], "{:.3f}"),
+                     num(m["band_impact_t_star"][0], "{:.3f}"), num(m["band_impact_t_star"][1], "{:.3f}"),
+                     num(m["sensors"]["S2"]["impulse_pa_s"], "{:.0f}"), num(m["band_median_impulse_pa_s"], "{:.0f}"),
+                     num(r["s2"]["impulse_over_median"], "{:.2f}"), num(m["late_s1"]["pa"], "{:.0f}"),
+                     num(m["late_s1"]["hydrostatic_pa"], "{:.0f}"), num(m["late_s1"]["ratio"], "{:.2f}"));
+  }
+  s += "\nConvergence of S2 over Δ:\n\n| q | Δ (m) | peak raw | peak filtered | impulse (Pa s) | impulse ÷ median curve's |\n"
+       "|---|---|---|---|---|---|\n";
+  for (const auto& o : p["convergence"])
+    for (const auto& r : o["rows"])
+      s += fmt::format("| {} | {:g} | {} | {} | {} | {} |\n", o["order"].get<int>(), r["cell_m"].get<double>(),
+                       num(r["s2_peak_raw_p_star"], "{:.2f}"), num(r["s2_peak_filtered_p_star"], "{:.2f}"),
+                       num(r["s2_impulse_pa_s"], "{:.0f}"), num(r["s2_impulse_over_median"], "{:.2f}"));
+  s += "\nThe S2 history windows and the raw tables: `validation/impact_pressure.md`.\n";
+  for (const auto& f : d["figures"])
+    if (f["stem"].get<std::string>().rfind("fig_pressure_s2", 0) == 0 && f["png"].is_string())
+      s += fmt::format("\n![{0}]({1})\n\n*{0}.* {2}\n", f["title"].get<std::string>(), f["png"].get<std::string>(),
+                       f["caption"].get<std::string>());
+  return s;
+}
+
 }  // namespace
 
 std::string render_markdown(const json& d) {
@@ -117,6 +182,7 @@ std::string render_markdown(const json& d) {
                        num(t["error"].back(), "{:.3e}"), num(t["order"], "{:.2f}"));
   }
   s += grid_study_markdown(d["grid_study"]);
+  s += impact_pressure_markdown(d);
   s += "\n## Cost (ms per step) against the paper's Table 1\n\n";
   if (d["cost"]["rows"].empty()) {
     s += "Not measured.\n";

@@ -3,6 +3,7 @@
 
 #include "report/cost_claims.hpp"
 #include "report/grid_study_section.hpp"
+#include "report/impact_pressure_section.hpp"
 #include "report/text_format.hpp"
 #include "validation/tolerances.hpp"
 
@@ -359,6 +360,10 @@ json figure_entry(const ReportInputs& in, const std::string& stem) {
               "Triangles at Δ = 0, with a dotted line to the coarsest grid: each order's extrapolated value (Eça & "
               "Hoekstra φ_0 with four grids, Celik φ_ext with three; none where the three-grid data-range rule applies, "
               "no asymptotic range); grey line: the experiment. A missing point: the run does not give the quantity.";
+  } else if (stem.rfind("fig_pressure_s2_d", 0) == 0) {
+    const std::string pcell = stem.substr(std::string("fig_pressure_s2_d").size());
+    title = fmt::format("Fig. 31 (Lobovský et al. 2014) — pressure at S2 against the experiment's band, Δ = {} m", pcell);
+    caption = impact_pressure_caption(pcell);
   } else if (stem == "fig_sensitivity") {
     title = "Sensitivity — front and gauge errors of the modelling variants";
     caption = "Front L* RMS (T* ∈ [0, 2.42]) and gauge score (mean pre-reflection H* RMS) of the paper set-up and of "
@@ -531,6 +536,11 @@ json build_document(const ReportInputs& in, const ConvergenceResults& convergenc
   d["grid_study"] = grid_study_section(in);
   d["findings"] = findings(d["claims"], d["literature_claims"], d["tolerance_checks"], d["cost"]);
   for (const auto& f : grid_study_findings(d["grid_study"])) d["findings"].push_back(f);
+  d["impact_pressure"] = impact_pressure_section(in);
+  if (d["impact_pressure"]["status"] == "measured") {
+    // The impact-pressure finding, stated with the section's numbers (issue 18).
+    d["findings"].push_back(d["impact_pressure"]["finding"]);
+  }
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include "report/gauge_uncertainty.hpp"
 #include "report/grid_study_section.hpp"
 #include "report/html_report.hpp"
+#include "report/impact_pressure_section.hpp"
 #include "report/markdown_report.hpp"
 #include "report/report_document.hpp"
 #include "report/report_inputs.hpp"
@@ -40,8 +41,10 @@ int main(int argc, char** argv) {
       "OUT/metrics.json (every number in the report). Claims C5 and C6 are judged here from bench.csv.\n"
       "OUT/validation/grid_study.json (wcbsmpm-validate --grid-study) gives the grid-convergence section.\n"
       "With --figure-data, writes only OUT/figures/data/sensitivity.csv, grid_study.csv,\n"
-      "grid_study_extrapolated.csv, front_uncertainty.csv and gauge_uncertainty.csv (inputs of\n"
-      "fig_sensitivity.gp, fig_grid_convergence.gp, fig4_front.gp's ±U bars and fig5_gauges.gp's ±U band).\n"
+      "grid_study_extrapolated.csv, front_uncertainty.csv, gauge_uncertainty.csv, pressure_s2_<label>.csv and\n"
+      "pressure_s2_files.csv (inputs of fig_sensitivity.gp, fig_grid_convergence.gp, fig4_front.gp's ±U bars,\n"
+      "fig5_gauges.gp's ±U band and fig_pressure_s2.gp).\n"
+      "OUT/validation/impact_pressure.json gives the impact-pressure section (S1-S4).\n"
       "Exit status 0 when the files were written (whatever the verdicts), 1 on bad input.",
       "wcbsmpm-report"};
   std::string out_dir, mode = "full", command, convergence_dir;
@@ -72,6 +75,9 @@ int main(int argc, char** argv) {
                                      r::grid_study_extrapolated_csv(doc));
       wcbsmpm::write_file_atomically(out / "figures" / "data" / "front_uncertainty.csv", r::front_uncertainty_csv(doc));
       wcbsmpm::write_file_atomically(out / "figures" / "data" / "gauge_uncertainty.csv", r::gauge_uncertainty_csv(in));
+      // fig_pressure_s2.gp's S2 series (the runs of the section's figure) and their list.
+      for (const auto& [file, content] : r::impact_pressure_figure_data(in, doc["impact_pressure"]))
+        wcbsmpm::write_file_atomically(out / file, content);
       return 0;
     }
     wcbsmpm::write_file_atomically(out / "metrics.json", doc.dump(2) + "\n");

@@ -140,6 +140,20 @@ ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double
   return m;
 }
 
+SensorSeries filtered_sensor_series(const PressureRecord& record, const std::string& sensor, double cell_m, double h0_m,
+                                    double g, double rho0, const ImpactDefinitions& d) {
+  SensorSeries s;
+  const auto it = record.mean.find(sensor);
+  if (it == record.mean.end() || !(record.interval_s > 0.0)) return s;
+  s.window_s = d.filter_cells * cell_m / (2.0 * std::sqrt(g * h0_m));
+  s.window_samples = static_cast<std::size_t>(std::max(1.0, std::round(s.window_s / record.interval_s)));
+  const double p_scale = 1.0 / (rho0 * g * h0_m);
+  s.t_star = record.t_star;
+  for (const double p : it->second) s.p_star_raw.push_back(p * p_scale);
+  s.p_star_filtered = centred_mean(s.p_star_raw, s.window_samples);
+  return s;
+}
+
 nlohmann::json to_json(const ImpactMetrics& m) {
   const auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   nlohmann::json j;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -90,6 +91,18 @@ ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double
                              const std::vector<double>& wall_depth_t_star, const std::vector<double>& wall_depth_h_star,
                              const verification::PressureBand& band, const std::map<std::string, PeakPercentiles>& peaks,
                              const ImpactDefinitions& d = {});
+
+/// One sensor's series as impact_metrics compares it: P* of the run's Pmean (the "raw" reading) and the centred
+/// moving mean of it over window_samples = max(1, round(filter window / sampling interval)) samples, fewer at the
+/// ends (the "filtered" one), with the filter window d.filter_cells·Δ/(2√(g h0)). Empty without the sensor or with
+/// no sampling interval. For the report's figure data (the same definitions as the peaks).
+struct SensorSeries {
+  std::vector<double> t_star, p_star_raw, p_star_filtered;
+  std::size_t window_samples = 0;
+  double window_s = 0.0;
+};
+SensorSeries filtered_sensor_series(const PressureRecord& record, const std::string& sensor, double cell_m, double h0_m,
+                                    double g, double rho0, const ImpactDefinitions& d = {});
 
 nlohmann::json to_json(const ImpactMetrics& m);
 

@@ -5,6 +5,7 @@
 #include "reference_table.hpp"
 #include "report_files.hpp"
 #include "report/cost_claims.hpp"
+#include "validation/impact_pressure.hpp"
 #include "validation/tolerances.hpp"
 #include "xml_check.hpp"
 
@@ -484,6 +485,143 @@ TEST(ReportGaugeUncertainty, Fig5HasTheBandExactlyAtTheStudysFinestCell) {
     const bool at_finest = stem == "fig5_gauges_d" + finest;
     EXPECT_EQ(f["command"].get<std::string>().find("gauge_uncertainty.csv") != std::string::npos, at_finest);
     EXPECT_EQ(f["caption"].get<std::string>().find("H* ± U of the grid study") != std::string::npos, at_finest);
+  }
+}
+
+
+// ---- impact pressure (issue 18) -------------------------------------------------------------------------
+
+const json& impact_source() {
+  static const json j = rt::read_json(rt::report_dir() / "validation" / "impact_pressure.json");
+  return j;
+}
+
+TEST(ReportImpactPressure, MetricsJsonHasS1ToS4ForEveryRunWithTheValidationToolsNumbers) {
+  const json& ip = metrics()["impact_pressure"];
+  ASSERT_EQ(ip["status"], "measured");
+  ASSERT_FALSE(impact_source()["runs"].empty());
+  std::set<std::string> labels;
+  for (const auto& r : impact_source()["runs"]) {
+    const std::string label = r["label"];
+    SCOPED_TRACE(label);
+    labels.insert(label);
+    ASSERT_TRUE(ip["runs"].contains(label));
+    const json& m = ip["runs"][label]["impact"];
+    EXPECT_EQ(m, r["impact"]);  // copied unchanged (nlohmann prints doubles to round-trip)
+    ASSERT_TRUE(m["present"].get<bool>());
+    for (const char* n : {"S1", "S2", "S3", "S4"}) {
+      SCOPED_TRACE(n);
+      ASSERT_TRUE(m["sensors"].contains(n));
+      EXPECT_TRUE(m["sensors"][n]["peak_raw_p_star"].is_number());
+      EXPECT_TRUE(m["sensors"][n]["peak_filtered_p_star"].is_number());
+      EXPECT_TRUE(m["sensors"][n]["impulse_pa_s"].is_number());
+      EXPECT_TRUE(m["sensors"][n]["table2_p_star"]["median"].is_number());
+    }
+    // The derived ratio is the quotient of the copied numbers.
+    EXPECT_TRUE(close(ip["runs"][label]["s2"]["impulse_over_median"].get<double>(),
+                      m["sensors"]["S2"]["impulse_pa_s"].get<double>() / m["band_median_impulse_pa_s"].get<double>()));
+  }
+  EXPECT_EQ(labels.size(), ip["runs"].size());
+  // Quick mode: q = 1, 2, 3 at Δ = 0.04 m, the report's runs to T* = 8.
+  for (const char* l : {"q1_d0.04", "q2_d0.04", "q3_d0.04"}) EXPECT_TRUE(labels.count(l)) << l;
+  // The convergence table has a row per run, by order.
+  std::size_t rows = 0;
+  for (const auto& o : ip["convergence"]) rows += o["rows"].size();
+  EXPECT_EQ(rows, labels.size());
+}
+
+TEST(ReportImpactPressure, PagesHaveTheSectionWithThePeakTableAndStateTheFinding) {
+  const std::string html = rt::read_text(rt::report_dir() / "index.html");
+  const std::string md = rt::read_text(rt::report_dir() / "report.md");
+  for (const char* s : {"id=\"impact-pressure\"", "Impact pressure on the downstream wall (S1–S4)", "id=\"impact-peaks\"",
+                        "id=\"impact-time-impulse\"", "id=\"impact-convergence\"", "far above", "wall_pressure.hpp"})
+    EXPECT_NE(html.find(s), std::string::npos) << s;
+  for (const char* s : {"## Impact pressure on the downstream wall (S1–S4)", "far above", "Table 2: median"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  for (const auto& [label, r] : metrics()["impact_pressure"]["runs"].items()) {
+    EXPECT_NE(html.find("<td>" + label + "</td>"), std::string::npos) << label;
+    EXPECT_NE(md.find("| " + label + " |"), std::string::npos) << label;
+  }
+  bool finding = false;
+  for (const auto& f : metrics()["findings"]) finding = finding || f.get<std::string>().rfind("Impact pressure", 0) == 0;
+  EXPECT_TRUE(finding);
+}
+
+TEST(ReportImpactPressure, TheFig31FigureIsDrawnAtTheReportsCellWithEveryOrder) {
+  const json& fig = metrics()["impact_pressure"]["figure"];
+  ASSERT_TRUE(fig.is_object());
+  EXPECT_EQ(fmt_cell(fig["cell_m"].get<double>()), "0.04");  // quick mode has Δ = 0.04 m only
+  EXPECT_EQ(fig["runs"].size(), 3u);
+  bool found = false;
+  for (const auto& f : metrics()["figures"]) {
+    if (f["stem"] != "fig_pressure_s2_d0.04") continue;
+    found = true;
+    for (const char* ext : {"png", "svg"}) {
+      ASSERT_TRUE(f[ext].is_string()) << ext;
+      EXPECT_TRUE(fs::exists(rt::report_dir() / f[ext].get<std::string>())) << ext;
+    }
+    EXPECT_NE(f["caption"].get<std::string>().find("2.5–97.5 %"), std::string::npos);
+  }
+  EXPECT_TRUE(found);
+  const std::string html = rt::read_text(rt::report_dir() / "index.html");
+  EXPECT_NE(html.find("figures/fig_pressure_s2_d0.04.png"), std::string::npos);
+}
+
+TEST(ReportImpactPressure, FigureDataIsTheCentredMovingMeanOfTheRunsS2AndGivesTheTablesPeaks) {
+  namespace val = wcbsmpm::validation;
+  const fs::path list = rt::report_dir() / "figures" / "data" / "pressure_s2_files.csv";
+  const auto files = v::read_text_column(list.string(), "file");
+  const auto orders = v::read_column(list.string(), "order");
+  ASSERT_EQ(files.size(), 3u);
+  const val::ImpactDefinitions d{};
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    SCOPED_TRACE(files[f]);
+    const std::string data = (rt::report_dir() / files[f]).string();
+    const auto t = v::read_column(data, "T_star"), raw = v::read_column(data, "P_star_raw"),
+               filtered = v::read_column(data, "P_star_filtered"), window = v::read_column(data, "window_samples");
+    // The run the file stands for, and its own inputs.
+    const std::string cell = fmt_cell(metrics()["impact_pressure"]["figure"]["cell_m"].get<double>());
+    const int q = static_cast<int>(orders[f]);
+    const fs::path run = rt::report_dir() / "runs" / ("dambreak_q" + std::to_string(q) + "_d" + cell);
+    const json c = rt::read_json(run / "manifest.json")["case"];
+    const double rho0 = c["fluid"].value("rho0", 1000.0), g = std::abs(c["gravity"][1].get<double>()),
+                 h0 = c["reference"]["h0"].get<double>(), dx = c["domain"]["cell"].get<double>();
+    const std::string pressure = (run / "pressure.csv").string();
+    const auto pt = v::read_column(pressure, "t"), pmean = v::read_column(pressure, "Pmean_S2");
+    ASSERT_EQ(raw.size(), pmean.size());
+    ASSERT_GE(pt.size(), 2u);
+    // The window: one cell's crossing time at 2√(g h0), in samples of the 20 kHz record.
+    const auto k = static_cast<std::size_t>(std::max(1.0, std::round(dx / (2.0 * std::sqrt(g * h0)) / (pt[1] - pt[0]))));
+    EXPECT_GT(k, 1u);
+    for (double w : window) ASSERT_EQ(static_cast<std::size_t>(w), k);
+    // Raw: Pmean/(ρ0 g h0); the file prints 17 digits, so only the scaling's rounding differs (a few ulp).
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      ASSERT_NEAR(raw[i], pmean[i] / (rho0 * g * h0), 1e-14 * std::max(1.0, std::abs(raw[i]))) << i;
+    // Filtered: the centred mean of k samples (fewer at the ends), summed directly here. The tool sums by prefix
+    // sums over the whole record (≈ 28 000 samples of |P*| ≲ 10): their rounding, √N ε Σ|P*| ≈ 170·1.1e-16·3e5
+    // ≈ 6e-9 at worst on a window's sum, is below 1e-10 on its mean (k > 100 here), so 1e-9 tells a real
+    // difference (one sample more or less in a window moves the mean by ≳ 1e-4 near the impact) from rounding.
+    const std::size_t half = k / 2;
+    double max_diff = 0.0;
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const std::size_t lo = i >= half ? i - half : 0, hi = std::min(raw.size(), i + half + 1);
+      long double sum = 0.0L;
+      for (std::size_t j = lo; j < hi; ++j) sum += raw[j];
+      max_diff = std::max(max_diff, std::abs(filtered[i] - static_cast<double>(sum / static_cast<long double>(hi - lo))));
+    }
+    EXPECT_LT(max_diff, 1e-9);
+    // The section's filtered and raw S2 peaks are this series' largest values in the impact window.
+    const std::string label = "q" + std::to_string(q) + "_d" + cell;
+    const json& m = metrics()["impact_pressure"]["runs"][label]["impact"];
+    const double t_imp = m["impact_t_star"].get<double>();
+    double peak_f = -INFINITY, peak_r = -INFINITY;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= t_imp - d.before && t[i] <= t_imp + d.after) {
+        peak_f = std::max(peak_f, filtered[i]);
+        peak_r = std::max(peak_r, raw[i]);
+      }
+    EXPECT_NEAR(peak_f, m["sensors"]["S2"]["peak_filtered_p_star"].get<double>(), 1e-9);
+    EXPECT_NEAR(peak_r, m["sensors"]["S2"]["peak_raw_p_star"].get<double>(), 1e-9);
   }
 }
 

@@ -1,0 +1,32 @@
+# Lobovský et al. (2014) Fig. 31: pressure at S2 (z = 15 mm on the downstream wall), the experiment's 2.5-97.5 %
+# band and median over 100 repetitions, and the simulated S2 (filtered P*) per order at one Δ.
+# gnuplot -e "dir='reports/figures'; ref='reference_data/lobovsky2014_h300'; files='F1 F2 F3'; orders='1 2 3'; cell='0.02'; out='fig'" fig_pressure_s2.gp
+# files: figures/data/pressure_s2_<label>.csv of wcbsmpm-report --figure-data (T_star, P_star_raw, P_star_filtered,
+# window_samples). (a) the whole range, with the first-impact peaks; (b) the same with P* cut to the band's range.
+load dir.'/style.gp'
+band = ref.'/pressure_S2_percentiles.csv'
+do for [fmt in "png svg"] {
+  eval terminal(fmt, 1100, 820)
+  set output out.'.'.fmt
+  set multiplot layout 2,1 margins 0.08,0.98,0.08,0.95 spacing 0.08,0.11
+  do for [panel=1:2] {
+    if (panel == 1) {
+      set title sprintf('(a) S2, z = 15 mm: experiment (100 runs) and simulation, {/Symbol D} = %s m', cell)
+      set yrange [*:*]
+    } else {
+      set title '(b) the same, P* cut to the band'
+      set yrange [-0.2:3.0]
+    }
+    set xlabel 'T* = t (g/h_0)^{1/2}'
+    set ylabel 'P* = P/({/Symbol r}_0 g h_0)'
+    set xrange [2.0:7.0]
+    set key top right font ',9'
+    plot band using "T_star":"P_star_p2_5":"P_star_p97_5" with filledcurves fc rgb '#bbbbbb' fs solid 0.6 noborder \
+           title 'experiment 2.5-97.5 %', \
+         band using "T_star":"P_star_median" with lines lc rgb '#000000' lw 1.5 dt 1 title 'experiment median', \
+         for [i=1:words(files)] word(files, i) using "T_star":"P_star_filtered" with lines lt word(orders, i) + 0 lw 1.4 \
+           title 'q = '.word(orders, i).', filtered'
+  }
+  unset multiplot
+  unset output
+}
