@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(WCBSMPM_BUILD_TESTS "Build the verification suite" ON)
-option(WCBSMPM_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(WCBSMPM_BUILD_BENCHMARKS "Build the Google Benchmark kernels (bench/kernels_benchmark)" ON)
 option(WCBSMPM_SANITIZER_SIZED "Shorter runs for the hydrostatic label (the sanitizer build; verification/README.md)" OFF)
 option(WCBSMPM_FUZZ "Build the libFuzzer target of the case loader (clang)" OFF)
 
@@ -31,9 +31,7 @@ add_library(wcbsmpm_warnings INTERFACE)
 target_compile_options(wcbsmpm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
 add_subdirectory(solver)
-if(WCBSMPM_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)  # the harness of `wcbsmpm bench` always; the kernel benchmarks with WCBSMPM_BUILD_BENCHMARKS
 add_subdirectory(reports)
 if(WCBSMPM_FUZZ)
   add_subdirectory(verification/fuzz)

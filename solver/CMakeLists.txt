@@ -1,4 +1,5 @@
-# The solver library (linked once by the CLI, the tests and the benchmarks) and the wcbsmpm executable.
+# The solver library (the method, its I/O and its run loop; linked once by the CLI, the tests and the benchmarks)
+# and the wcbsmpm executable (its `bench` verb is bench/'s harness).
 
 # Version header, regenerated at every build so the git hash is never stale.
 set(WCBSMPM_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/wcbsmpm/version.hpp)
@@ -23,7 +24,6 @@ target_link_libraries(wcbsmpm_case PRIVATE fmt::fmt tomlplusplus::tomlplusplus w
 add_library(wcbsmpm_solver
   src/bspline_basis.cpp
   src/checkpoint.cpp
-  src/cost_benchmark.cpp
   src/gauss_legendre.cpp
   src/grid.cpp
   src/log.cpp
@@ -42,4 +42,4 @@ target_sources(wcbsmpm_solver PRIVATE src/knot_vector.cpp)
 target_compile_definitions(wcbsmpm_solver PRIVATE WCBSMPM_OPENMP=1)
 
 add_executable(wcbsmpm app/wcbsmpm.cpp)
-target_link_libraries(wcbsmpm PRIVATE wcbsmpm_solver CLI11::CLI11 fmt::fmt wcbsmpm_warnings)
+target_link_libraries(wcbsmpm PRIVATE wcbsmpm_solver wcbsmpm_bench_harness CLI11::CLI11 fmt::fmt wcbsmpm_warnings)

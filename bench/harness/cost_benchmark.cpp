@@ -1,4 +1,4 @@
-// The cost study: runs the dam break per configuration and times windows of steps.
+// The cost study of `wcbsmpm bench`: runs the dam break per configuration and times windows of steps.
 #include "wcbsmpm/cost_benchmark.hpp"
 
 #include <fmt/format.h>
@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -201,6 +202,17 @@ std::string conditions_header(const BenchConditions& c) {
 }
 
 }  // namespace
+
+std::string source_cases_dir() { return WCBSMPM_CASES_DIR; }
+
+std::string bench_case_path(const std::string& name, const std::string& cases_dir) {
+  namespace fs = std::filesystem;
+  if (!cases_dir.empty()) return (fs::path(cases_dir) / name).string();
+  const fs::path in_root = fs::path("verification/cases") / name;
+  std::error_code ec;
+  if (fs::exists(in_root, ec)) return in_root.string();
+  return (fs::path(source_cases_dir()) / name).string();
+}
 
 std::string machine_description() {
   cpu_set_t set;

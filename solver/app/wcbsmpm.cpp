@@ -1,4 +1,4 @@
-// The wcbsmpm command line: run a case, list the case keys. No physics here.
+// The wcbsmpm command line: run a case, time the solver (bench/'s harness), list the case keys. No physics here.
 #include "wcbsmpm/case_config.hpp"
 #include "wcbsmpm/checkpoint.hpp"
 #include "wcbsmpm/cost_benchmark.hpp"
@@ -111,6 +111,8 @@ int main(int argc, char** argv) {
       "the example below 5-6 min; --scaling --orders 2 50 s; the default --scaling (3 orders) 3 min, nearly\n"
       "all of it in the 1e6 level. Every further thread count adds its own run of each configuration.\n"
       "Other processes on the machine slow the timings: run it alone.\n"
+      "The cases are the shipped dam breaks, read from verification/cases under the working directory\n"
+      "when it has one, else from the source tree the binary was built from (--cases to point elsewhere).\n"
       "Example: wcbsmpm bench --out b --dims 2,3 --orders 1,2,3 --cells 0.01 --threads 1,2 --end 0.1");
   bench->add_option("--out", bench_out, "output folder for bench.csv and scaling.csv")->capture_default_str();
   bench->add_option("--end", bench_options.end_time_s, "Table 1: simulated time per configuration (s)")
@@ -133,10 +135,16 @@ int main(int argc, char** argv) {
   bench->add_option("--window", bench_options.window_steps, "Table 1: steps per timing window")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  bench->add_option("--case-2d", bench_options.case_2d, "2D case (both studies)")
-      ->default_str("verification/cases/dambreak_lobovsky_h300.toml");
-  bench->add_option("--case-3d", bench_options.case_3d, "3D case (Table 1)")
-      ->default_str("verification/cases/dambreak_lobovsky_h300_3d.toml");
+  std::string bench_cases_dir;
+  bench->add_option("--cases", bench_cases_dir,
+                    fmt::format("folder of the shipped cases {} and\n"
+                                "{}; default: verification/cases under the working directory if it\n"
+                                "exists (the project root), else the source tree's {}",
+                                wcbsmpm::bench_case_2d_name, wcbsmpm::bench_case_3d_name, wcbsmpm::source_cases_dir()));
+  bench->add_option("--case-2d", bench_options.case_2d, "2D case (both studies), used as given")
+      ->default_str(fmt::format("{} in the --cases folder", wcbsmpm::bench_case_2d_name));
+  bench->add_option("--case-3d", bench_options.case_3d, "3D case (Table 1), used as given")
+      ->default_str(fmt::format("{} in the --cases folder", wcbsmpm::bench_case_3d_name));
   bench->add_flag("--scaling", bench_scaling,
                   "run the scaling study (cost and memory per particle as the 2D box grows); the Table 1\n"
                   "study is then skipped unless --table1 is given too");
@@ -175,9 +183,10 @@ int main(int argc, char** argv) {
 
   if (*bench) {
     try {
-      if (bench_options.case_2d.empty()) bench_options.case_2d = "verification/cases/dambreak_lobovsky_h300.toml";
+      if (bench_options.case_2d.empty())
+        bench_options.case_2d = wcbsmpm::bench_case_path(wcbsmpm::bench_case_2d_name, bench_cases_dir);
       if (bench_options.case_3d.empty())
-        bench_options.case_3d = "verification/cases/dambreak_lobovsky_h300_3d.toml";
+        bench_options.case_3d = wcbsmpm::bench_case_path(wcbsmpm::bench_case_3d_name, bench_cases_dir);
       const auto log_info = [](const std::string& m) { wcbsmpm::log::info(m); };
       const std::filesystem::path out(bench_out);
       // One study: its rows, timed between two load readings, written to DIR/csv_name and printed.

@@ -28,9 +28,9 @@ wcbsmpm_gtest(report_checks_test report report_checks_test.cpp)
 target_link_libraries(report_checks_test PRIVATE wcbsmpm_report_checks PNG::PNG)
 gtest_discover_tests(report_checks_test PROPERTIES LABELS report)
 
-# C5 and C6 on a bench.csv written by the solver's writer (no fixture: the rows are the test's own).
+# C5 and C6 on a bench.csv written by the bench harness's writer (no fixture: the rows are the test's own).
 wcbsmpm_gtest(cost_claims_test report cost_claims_test.cpp)
-target_link_libraries(cost_claims_test PRIVATE wcbsmpm_report wcbsmpm_solver nlohmann_json::nlohmann_json)
+target_link_libraries(cost_claims_test PRIVATE wcbsmpm_report wcbsmpm_bench_harness nlohmann_json::nlohmann_json)
 gtest_discover_tests(cost_claims_test PROPERTIES LABELS report)
 
 # The grid-study section on a hand-made study (no fixture: the study is the test's own).

@@ -3,6 +3,7 @@ wcbsmpm_gtest(bspline_basis_test unit
   bspline_basis_properties_test.cpp
   bspline_evaluators_test.cpp)
 gtest_discover_tests(bspline_basis_test PROPERTIES LABELS unit)
-# label: unit — `wcbsmpm bench`'s scaled case and table layout (no timing asserted).
+# label: unit — `wcbsmpm bench`'s scaled case, table layout and case paths (no timing asserted; bench/harness).
 wcbsmpm_gtest(cost_benchmark_test unit cost_benchmark_test.cpp)
+target_link_libraries(cost_benchmark_test PRIVATE wcbsmpm_bench_harness)
 gtest_discover_tests(cost_benchmark_test PROPERTIES LABELS unit)

@@ -1,12 +1,15 @@
 // `wcbsmpm bench`'s set-up, not its timings (performance is never asserted in tests): the scaled case of
-// the scaling study, the states of the thread counts timed in turn, and the layout of bench.csv and of the
-// printed table.
+// the scaling study, the states of the thread counts timed in turn, the layout of bench.csv and of the
+// printed table, and where the verb finds its cases.
 #include "wcbsmpm/cost_benchmark.hpp"
 #include "wcbsmpm/setup.hpp"
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -239,6 +242,85 @@ TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
     EXPECT_EQ(r.steps, 54);
   }
   EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", ""}).find(",ok,,\n"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+/// Runs a test body in another working directory and goes back, also when an assertion returns early.
+class WorkingDirectory {
+ public:
+  explicit WorkingDirectory(const std::filesystem::path& dir) : previous_(std::filesystem::current_path()) {
+    std::filesystem::current_path(dir);
+  }
+  ~WorkingDirectory() { std::filesystem::current_path(previous_); }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
+
+ private:
+  std::filesystem::path previous_;
+};
+
+std::filesystem::path fresh_directory(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// `wcbsmpm bench` once stopped with "cannot open the case file" outside the project root: its cases were
+/// paths relative to the working directory. In the project root it reads verification/cases as before; in
+/// any other folder the source tree's; --cases names the folder outright (even one without the cases).
+TEST(BenchCases, FoundFromTheProjectRootFromElsewhereAndFromTheCasesOption) {
+  namespace fs = std::filesystem;
+  EXPECT_TRUE(fs::equivalent(wcbsmpm::source_cases_dir(), WCBSMPM_CASES_DIR));
+  const fs::path elsewhere = fresh_directory("wcbsmpm_bench_cases_elsewhere");
+  const fs::path root = fresh_directory("wcbsmpm_bench_cases_root");
+  fs::create_directories(root / "verification/cases");
+  std::ofstream(root / "verification/cases" / wcbsmpm::bench_case_2d_name) << "dim = 2\n";
+  for (const char* name : {wcbsmpm::bench_case_2d_name, wcbsmpm::bench_case_3d_name}) {
+    SCOPED_TRACE(name);
+    {
+      const WorkingDirectory in(elsewhere);
+      const std::string found = wcbsmpm::bench_case_path(name);
+      EXPECT_EQ(found, (fs::path(wcbsmpm::source_cases_dir()) / name).string());
+      EXPECT_TRUE(fs::is_regular_file(found));
+      EXPECT_EQ(wcbsmpm::bench_case_path(name, "mine"), (fs::path("mine") / name).string());
+    }
+    const WorkingDirectory in(root);
+    const bool in_root = std::string(name) == wcbsmpm::bench_case_2d_name;  // only the 2D case is there
+    EXPECT_EQ(wcbsmpm::bench_case_path(name), in_root ? (fs::path("verification/cases") / name).string()
+                                                      : (fs::path(wcbsmpm::source_cases_dir()) / name).string());
+  }
+  fs::remove_all(elsewhere);
+  fs::remove_all(root);
+}
+
+/// The verb itself, from a folder that is not the project root, at the smallest settings (2D, q = 1,
+/// Δ = 0.04 m, 60 steps): exit 0 and an ok row in DIR/bench.csv; pointed by --cases at a folder without
+/// the cases, it is bad input (exit 1) naming the file it could not open.
+TEST(BenchCases, TheBenchVerbRunsOutsideTheProjectRoot) {
+  const auto dir = fresh_directory("wcbsmpm_bench_cli_elsewhere");
+  const auto bench = [&](const std::string& options) {
+    const std::string command = "cd '" + dir.string() + "' && '" + WCBSMPM_CLI +
+                                "' bench --dims 2 --orders 1 --cells 0.04 --end 6e-4 --window 10 --out out " + options +
+                                " > log.txt 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  const auto read = [](const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  ASSERT_EQ(bench(""), 0) << read(dir / "log.txt");
+  const std::string csv = read(dir / "out/bench.csv");
+  EXPECT_NE(csv.find("\n2,1,0.04,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",ok,,\n"), std::string::npos) << csv;
+  std::filesystem::create_directories(dir / "empty");
+  EXPECT_EQ(bench("--cases empty"), 1);
+  EXPECT_NE(read(dir / "log.txt").find("empty/dambreak_lobovsky_h300.toml: cannot open the case file"),
+            std::string::npos)
+      << read(dir / "log.txt");
   std::filesystem::remove_all(dir);
 }
 

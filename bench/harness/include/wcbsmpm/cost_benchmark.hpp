@@ -11,6 +11,18 @@
 
 namespace wcbsmpm {
 
+/// The shipped cases `wcbsmpm bench` times by default (file names in verification/cases).
+inline constexpr const char* bench_case_2d_name = "dambreak_lobovsky_h300.toml";
+inline constexpr const char* bench_case_3d_name = "dambreak_lobovsky_h300_3d.toml";
+
+/// verification/cases of the source tree this binary was built from (an absolute path, compiled in).
+std::string source_cases_dir();
+
+/// Where `wcbsmpm bench` reads the shipped case `name`: cases_dir/name when cases_dir is given; otherwise
+/// verification/cases/name when that exists under the working directory (the project root), else
+/// source_cases_dir()/name. So the verb finds its cases from any working directory.
+std::string bench_case_path(const std::string& name, const std::string& cases_dir = "");
+
 struct CostBenchmarkOptions {
   std::string case_2d;                       ///< the 2D dam-break case file
   std::string case_3d;                       ///< the 3D one-cell-thick case file
