@@ -433,48 +433,23 @@ void parse_pressure_probes(toml::table& root, const Reader& r, CaseConfig& c) {
     r.fail("output.pressure_dt", *output.get("pressure_dt"), "at most 1e7 samples to time.end");
 }
 
-}  // namespace
-
-CaseConfig parse_case(const std::string& toml_text, const std::string& source,
-                      const std::vector<std::string>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    throw CaseError(fmt::format("{}:{}:{}: not valid TOML: {}", source, e.source().begin.line, e.source().begin.column,
-                                e.description()));
-  }
-  for (const auto& o : overrides) apply_override(root, o);
-
-  const Reader r(source);
-  check_unknown_keys(root, "", r);
-  CaseConfig c;
-  c.source = source;
-
-  c.dim = static_cast<int>(r.integer(root, "", "dim", std::nullopt));
-  if (c.dim != 2 && c.dim != 3) r.fail("dim", std::to_string(c.dim), "2 or 3");
-  const int dim = c.dim;
-
+// [domain]: the box and the cell size, with the DOF limit (memory).
+void parse_domain(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& domain = r.table(root, "domain");
-  c.domain_size_m = r.reals(domain, "domain.", "size", dim, std::nullopt);
+  c.domain_size_m = r.reals(domain, "domain.", "size", c.dim, std::nullopt);
   for (const double L : c.domain_size_m)
     if (!(L > 0.0)) r.fail("domain.size", show(*domain.get("size")), "every extent > 0");
   c.cell_size_m = r.real(domain, "domain.", "cell", std::nullopt);
-  const double smallest = *std::min_element(c.domain_size_m.begin(), c.domain_size_m.end());
   if (!(c.cell_size_m > 0.0)) r.fail("domain.cell", std::to_string(c.cell_size_m), "a cell size > 0");
-  {
-    double n_dofs = 1.0;
-    for (const int n : c.n_cells()) n_dofs *= n + 6;
-    if (n_dofs > 2.0e8)
-      r.fail("domain.cell", fmt::format("{}", c.cell_size_m),
-             fmt::format("a grid of at most 2e8 DOFs (this one has {:.3g})", n_dofs));
-  }
+  double n_dofs = 1.0;
+  for (const int n : c.n_cells()) n_dofs *= n + 6;
+  if (n_dofs > 2.0e8)
+    r.fail("domain.cell", fmt::format("{}", c.cell_size_m),
+           fmt::format("a grid of at most 2e8 DOFs (this one has {:.3g})", n_dofs));
+}
 
-  auto& basis = r.table(root, "basis");
-  c.order = static_cast<int>(r.integer(basis, "basis.", "order", 2));
-  if (c.order < 1 || c.order > 5)
-    r.fail("basis.order", std::to_string(c.order), "an order from 1 to 5 (the orders compiled in)");
-
+// [fluid]: the Tait equation of state and the viscosity.
+void parse_fluid(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& fluid = r.table(root, "fluid");
   c.rho0_kg_per_m3 = r.real(fluid, "fluid.", "rho0", 1000.0);
   if (!(c.rho0_kg_per_m3 > 0.0)) r.fail("fluid.rho0", fmt::format("{}", c.rho0_kg_per_m3), "a density > 0");
@@ -485,12 +460,11 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
   c.viscosity_pa_s = r.real(fluid, "fluid.", "mu", 1.0e-3);
   if (!(c.viscosity_pa_s >= 0.0)) r.fail("fluid.mu", fmt::format("{}", c.viscosity_pa_s), "a viscosity >= 0");
   c.clamp_negative_pressure = r.boolean(fluid, "fluid.", "clamp_negative_pressure", false);
+}
 
-  std::vector<double> g(static_cast<std::size_t>(dim), 0.0);
-  g[1] = -9.81;
-  c.gravity_m_per_s2 = r.reals(root, "", "gravity", dim, g);
-
-  // Blocks.
+// [[block]]: the fluid blocks, inside the box and not overlapping, with the particle limit (memory).
+void parse_blocks(toml::table& root, const Reader& r, CaseConfig& c) {
+  const int dim = c.dim;
   toml::node* blocks = root.get("block");
   if (!blocks) r.fail("block", "", "at least one [[block]] of fluid (required but missing)");
   const auto* block_array = blocks->as_array();
@@ -547,14 +521,10 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
   }
   if (n_particles > 5.0e7)
     r.fail("block", fmt::format("{:.3g} particles", n_particles), "at most 5e7 particles in all (memory)");
+}
 
-  auto& initial = r.table(root, "initial_velocity");
-  c.sine_velocity_amplitude_m_per_s = r.real(initial, "initial_velocity.", "sine_amplitude", 0.0);
-  c.sine_velocity_axis = static_cast<int>(r.integer(initial, "initial_velocity.", "sine_axis", 0));
-  if (c.sine_velocity_axis < 0 || c.sine_velocity_axis >= dim)
-    r.fail("initial_velocity.sine_axis", std::to_string(c.sine_velocity_axis),
-           fmt::format("an axis from 0 to {}", dim - 1));
-
+// [gate] (optional) and [walls]: the plate and the walls' contact rules.
+void parse_gate_and_walls(toml::table& root, const Reader& r, CaseConfig& c) {
   if (toml::node* gate_node = root.get("gate")) {
     auto* gate = gate_node->as_table();
     if (!gate) r.fail("gate", *gate_node, "a table");
@@ -571,7 +541,11 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
   auto& walls = r.table(root, "walls");
   c.walls_holding = r.choice(walls, "walls.", "contact", {"separable", "holding"}) == "holding";
   c.walls_z_contact = r.choice(walls, "walls.", "contact_z", {"holding", "separable", "plane"});
+}
 
+// [time]: the end time and either a fixed Δt, checked against the CFL limit of the initial velocities, or a CFL
+// number.
+void parse_time(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& time = r.table(root, "time");
   c.end_time_s = r.real(time, "time.", "end", std::nullopt);
   if (!(c.end_time_s > 0.0)) r.fail("time.end", *time.get("end"), "an end time > 0");
@@ -581,45 +555,44 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
   const bool has_dt = time.get("dt") != nullptr, has_cfl = time.get("cfl") != nullptr;
   if (has_dt == has_cfl)
     r.fail("time.dt", "", "exactly one of time.dt (fixed step) and time.cfl (CFL-controlled step)");
+  if (!has_dt) {
+    c.cfl = r.real(time, "time.", "cfl", std::nullopt);
+    if (!(*c.cfl > 0.0 && *c.cfl <= c.max_cfl))
+      r.fail("time.cfl", *time.get("cfl"), fmt::format("a CFL number in (0, time.max_cfl = {}]", c.max_cfl));
+    return;
+  }
   double max_speed = std::abs(c.sine_velocity_amplitude_m_per_s);
   for (const auto& block : c.blocks) {
     double s2 = 0.0;
     for (const double v : block.velocity_m_per_s) s2 += v * v;
     max_speed = std::max(max_speed, std::sqrt(s2) + std::abs(c.sine_velocity_amplitude_m_per_s));
   }
-  double min_spacing = smallest;
-  for (int a = 0; a < dim; ++a)
+  double min_spacing = *std::min_element(c.domain_size_m.begin(), c.domain_size_m.end());
+  for (int a = 0; a < c.dim; ++a)
     min_spacing =
         std::min(min_spacing, c.domain_size_m[static_cast<std::size_t>(a)] / c.n_cells()[static_cast<std::size_t>(a)]);
-  if (has_dt) {
-    c.time_step_s = r.real(time, "time.", "dt", std::nullopt);
-    if (!(*c.time_step_s > 0.0)) r.fail("time.dt", *time.get("dt"), "a time step > 0");
-    const double limit = c.max_cfl * min_spacing / (c.sound_speed_m_per_s + max_speed);
-    if (*c.time_step_s > limit && !c.force_time_step)
-      r.fail("time.dt", *time.get("dt"),
-             fmt::format("a step <= {:.4g} s, the CFL limit time.max_cfl·Δ/(c + |v|max) = {}·{:.4g}/({} + {:.3g}) (set "
-                         "time.force = true to run anyway)",
-                         limit, c.max_cfl, min_spacing, c.sound_speed_m_per_s, max_speed));
-    if (c.end_time_s / *c.time_step_s > 1.0e9) r.fail("time.dt", *time.get("dt"), "at most 1e9 steps to time.end");
-  } else {
-    c.cfl = r.real(time, "time.", "cfl", std::nullopt);
-    if (!(*c.cfl > 0.0 && *c.cfl <= c.max_cfl))
-      r.fail("time.cfl", *time.get("cfl"), fmt::format("a CFL number in (0, time.max_cfl = {}]", c.max_cfl));
-  }
+  c.time_step_s = r.real(time, "time.", "dt", std::nullopt);
+  if (!(*c.time_step_s > 0.0)) r.fail("time.dt", *time.get("dt"), "a time step > 0");
+  const double limit = c.max_cfl * min_spacing / (c.sound_speed_m_per_s + max_speed);
+  if (*c.time_step_s > limit && !c.force_time_step)
+    r.fail("time.dt", *time.get("dt"),
+           fmt::format("a step <= {:.4g} s, the CFL limit time.max_cfl·Δ/(c + |v|max) = {}·{:.4g}/({} + {:.3g}) (set "
+                       "time.force = true to run anyway)",
+                       limit, c.max_cfl, min_spacing, c.sound_speed_m_per_s, max_speed));
+  if (c.end_time_s / *c.time_step_s > 1.0e9) r.fail("time.dt", *time.get("dt"), "at most 1e9 steps to time.end");
+}
 
-  auto& reference = r.table(root, "reference");
-  c.reference_height_m = r.real(reference, "reference.", "h0", c.blocks[0].max_m[1] - c.blocks[0].min_m[1]);
-  if (!(c.reference_height_m > 0.0)) r.fail("reference.h0", *reference.get("h0"), "a height > 0");
-
-  parse_gauges(root, r, c);
-  parse_pressure_probes(root, r, c);
-
+// [probes]: the spray rules of the front and the gauges.
+void parse_probe_rules(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& probes = r.table(root, "probes");
   c.front_gap_cells = r.real(probes, "probes.", "front_gap_cells", 2.0);
   if (!(c.front_gap_cells >= 0.0)) r.fail("probes.front_gap_cells", *probes.get("front_gap_cells"), "a gap >= 0 cells");
   c.gauge_gap_cells = r.real(probes, "probes.", "gauge_gap_cells", 2.0);
   if (!(c.gauge_gap_cells >= 0.0)) r.fail("probes.gauge_gap_cells", *probes.get("gauge_gap_cells"), "a gap >= 0 cells");
+}
 
+// [output]: probe sampling and snapshots (output.pressure_dt is read with the pressure probes).
+void parse_output(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& output = r.table(root, "output");
   c.output_interval_s = r.real(output, "output.", "dt", c.end_time_s / 200.0);
   if (!(c.output_interval_s > 0.0)) r.fail("output.dt", *output.get("dt"), "a sampling interval > 0");
@@ -635,7 +608,10 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
       r.fail("output.snapshot_times", *output.get("snapshot_times"), "times in [0, time.end]");
   std::sort(c.snapshot_times_s.begin(), c.snapshot_times_s.end());
   c.snapshot_csv = r.boolean(output, "output.", "snapshot_csv", false);
+}
 
+// [numerics]: the empty-DOF threshold and the density bounds that stop a run.
+void parse_numerics(toml::table& root, const Reader& r, CaseConfig& c) {
   auto& numerics = r.table(root, "numerics");
   c.relative_mass_threshold = r.real(numerics, "numerics.", "mass_threshold", 1.0e-4);
   if (!(c.relative_mass_threshold >= 0.0 && c.relative_mass_threshold < 1.0))
@@ -645,6 +621,61 @@ CaseConfig parse_case(const std::string& toml_text, const std::string& source,
     r.fail("numerics.density_bounds", *numerics.get("density_bounds"), "[min, max] with 0 <= min < 1 < max");
   c.min_density_ratio = bounds[0];
   c.max_density_ratio = bounds[1];
+}
+
+}  // namespace
+
+CaseConfig parse_case(const std::string& toml_text, const std::string& source,
+                      const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}:{}: not valid TOML: {}", source, e.source().begin.line, e.source().begin.column,
+                                e.description()));
+  }
+  for (const auto& o : overrides) apply_override(root, o);
+
+  const Reader r(source);
+  check_unknown_keys(root, "", r);
+  CaseConfig c;
+  c.source = source;
+
+  // The order of the sections is the order of the checks: a case with several faults names the first.
+  c.dim = static_cast<int>(r.integer(root, "", "dim", std::nullopt));
+  if (c.dim != 2 && c.dim != 3) r.fail("dim", std::to_string(c.dim), "2 or 3");
+  parse_domain(root, r, c);
+
+  auto& basis = r.table(root, "basis");
+  c.order = static_cast<int>(r.integer(basis, "basis.", "order", 2));
+  if (c.order < 1 || c.order > 5)
+    r.fail("basis.order", std::to_string(c.order), "an order from 1 to 5 (the orders compiled in)");
+
+  parse_fluid(root, r, c);
+  std::vector<double> g(static_cast<std::size_t>(c.dim), 0.0);
+  g[1] = -9.81;
+  c.gravity_m_per_s2 = r.reals(root, "", "gravity", c.dim, g);
+
+  parse_blocks(root, r, c);
+  auto& initial = r.table(root, "initial_velocity");
+  c.sine_velocity_amplitude_m_per_s = r.real(initial, "initial_velocity.", "sine_amplitude", 0.0);
+  c.sine_velocity_axis = static_cast<int>(r.integer(initial, "initial_velocity.", "sine_axis", 0));
+  if (c.sine_velocity_axis < 0 || c.sine_velocity_axis >= c.dim)
+    r.fail("initial_velocity.sine_axis", std::to_string(c.sine_velocity_axis),
+           fmt::format("an axis from 0 to {}", c.dim - 1));
+
+  parse_gate_and_walls(root, r, c);
+  parse_time(root, r, c);
+
+  auto& reference = r.table(root, "reference");
+  c.reference_height_m = r.real(reference, "reference.", "h0", c.blocks[0].max_m[1] - c.blocks[0].min_m[1]);
+  if (!(c.reference_height_m > 0.0)) r.fail("reference.h0", *reference.get("h0"), "a height > 0");
+
+  parse_gauges(root, r, c);
+  parse_pressure_probes(root, r, c);
+  parse_probe_rules(root, r, c);
+  parse_output(root, r, c);
+  parse_numerics(root, r, c);
 
   c.resolved_toml = to_text(root, false);
   c.resolved_json = to_text(root, true);

@@ -48,9 +48,178 @@ nlohmann::json manifest_base(const CaseConfig& config, const RunOptions& options
   return m;
 }
 
+// The output folder, before the first file of the run: the results of an earlier run in it are removed (a
+// restart keeps its snapshots and checkpoint). Nothing is created before the case is valid.
+void prepare_output_folder(const std::filesystem::path& out, bool restarting) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out / "snapshots");
+  for (const char* stale : {"probes.csv", "probes.partial.csv", "pressure.csv", "pressure.partial.csv", "particles.pvd",
+                            "manifest.json"})
+    fs::remove(out / stale);
+  if (restarting) return;
+  // A new run: the snapshots of an earlier run in this folder would mix with this one's.
+  fs::remove(out / "checkpoint.bin");
+  for (const auto& entry : fs::directory_iterator(out / "snapshots")) {
+    const std::string name = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    if ((name.rfind("particles_", 0) == 0 || name == "failure.vtu") && (ext == ".vtu" || ext == ".csv")) fs::remove(entry.path());
+  }
+}
+
+// The columns of probes.csv and the '#' lines of probes.csv and pressure.csv.
+struct ProbeLayout {
+  std::vector<std::string> columns;
+  std::vector<std::string> sensor_names;  // the pressure probes, in case order
+  std::vector<std::string> probe_comments;
+  std::vector<std::string> pressure_comments;
+};
+
+template <int Dim>
+ProbeLayout probe_layout(const CaseConfig& config, double cell_x_m) {
+  const double g = std::abs(config.gravity_m_per_s2[1]);
+  const double h0 = config.reference_height_m;
+  ProbeLayout layout;
+  std::vector<std::string>& columns = layout.columns;
+  columns = {"t", "T_star", "L_star"};
+  for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
+  for (const auto& gauge : config.gauges) columns.push_back("Htop_" + gauge.name);
+  for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
+  if constexpr (Dim == 3) columns.insert(columns.end(), {"max_abs_vz", "max_abs_dz"});
+  for (const auto& probe : config.pressure_probes) layout.sensor_names.push_back(probe.name);
+  for (const auto& name : layout.sensor_names) columns.push_back("P_" + name);
+  layout.probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
+                    fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 (Htop_<gauge> without spray exclusion) with h0 = {} m, g = {} m/s^2", h0, g),
+                    std::string("units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s") +
+                        (Dim == 3 ? "; max_abs_vz m/s and max_abs_dz m: largest |v_z| and |z - z0| of the particles (a one-cell slab of a 2D flow keeps them at round-off)" : ""),
+                    fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x, "
+                                "a particle more than {} cells above the next one below is spray",
+                                config.front_gap_cells, 0.5 * cell_x_m, config.gauge_gap_cells)};
+  layout.pressure_comments = {layout.probe_comments[0]};
+  if (!config.pressure_probes.empty()) {
+    const std::string what = "P_<sensor>: mean over the sensing face of the normal traction recovered from the wall's reaction on its "
+                             "DOFs during the step (Pa; 0 before the first step; solver/include/wcbsmpm/wall_pressure.hpp)";
+    layout.probe_comments.push_back(what);
+    layout.pressure_comments.push_back(fmt::format("units: t s; T_star = t*sqrt(g/h0) with h0 = {} m, g = {} m/s^2; {}", h0, g, what));
+    layout.pressure_comments.push_back(fmt::format("Pmean_<sensor>: the mean of P_<sensor> over the steps since the previous row; "
+                                                   "one row every {} s", config.pressure_interval_s));
+  }
+  return layout;
+}
+
+// When the next probe row and snapshots are due, and the largest CFL number seen: what a checkpoint keeps
+// besides the state, so that a restart continues exactly.
+struct OutputSchedule {
+  long long next_sample = 1;              // the next multiple of output.dt to sample
+  long long last_sampled_step = -1;
+  std::size_t next_listed_snapshot = 0;   // the next of output.snapshot_times
+  long long next_periodic_snapshot = 0;   // the next multiple of output.vtu_dt
+  double max_cfl_seen = 0.0;
+
+  static OutputSchedule resumed(const RunProgress& progress) {
+    return {progress.next_sample, progress.last_sampled_step, static_cast<std::size_t>(progress.next_listed_snapshot),
+            progress.next_periodic_snapshot, progress.max_cfl_seen};
+  }
+
+  // Whether t reaches a listed time or the next multiple of vtu_dt (within half a step, so that t = k Δt hits its
+  // time exactly once); moves past the times reached.
+  bool snapshot_due(const CaseConfig& config, double t, double half_step) {
+    bool due = false;
+    while (next_listed_snapshot < config.snapshot_times_s.size() &&
+           t >= config.snapshot_times_s[next_listed_snapshot] - half_step) {
+      due = true;
+      ++next_listed_snapshot;
+    }
+    if (config.snapshot_interval_s > 0.0 && t >= next_periodic_snapshot * config.snapshot_interval_s - half_step) {
+      due = true;
+      while (t >= next_periodic_snapshot * config.snapshot_interval_s - half_step) ++next_periodic_snapshot;
+    }
+    return due;
+  }
+};
+
+// The manifest of a run that starts (status "running"), written at once: a run that dies leaves it.
+nlohmann::json start_manifest(const CaseConfig& config, const RunOptions& options, const RunProgress* restarted,
+                              const std::vector<double>& spacing, std::size_t n_dofs, std::size_t n_particles) {
+  nlohmann::json manifest = manifest_base(config, options);
+  manifest["status"] = "running";
+  if (restarted) manifest["restarted_from"] = {{"checkpoint", options.restart_from.string()}, {"step", restarted->n_steps}};
+  manifest["grid"] = {{"cells", config.n_cells()}, {"spacing_m", spacing},
+                      {"nominal_cell_m", config.cell_size_m}, {"dofs", n_dofs}};
+  manifest["n_particles"] = n_particles;
+  write_file_atomically(options.out_dir / "manifest.json", manifest.dump(2) + "\n");
+  return manifest;
+}
+
+// The manifest's last write: the snapshot index, the status and why the run stopped (empty when it completed).
+void finish_manifest(nlohmann::json& manifest, const std::filesystem::path& out, const SnapshotIndex& index,
+                     const std::string& status, const std::string& reason) {
+  if (index.size()) index.write(out / "particles.pvd");
+  manifest["status"] = status;
+  if (!reason.empty()) manifest["failure"] = reason;
+  manifest["finished_utc"] = utc_now();
+  write_file_atomically(out / "manifest.json", manifest.dump(2) + "\n");
+}
+
+// The last write of a completed run's manifest, with its summary.
+void complete_manifest(nlohmann::json& manifest, const std::filesystem::path& out, const SnapshotIndex& index,
+                       const RunSummary& summary) {
+  manifest["n_steps"] = summary.n_steps;
+  manifest["end_time_s"] = summary.end_time_s;
+  manifest["wall_time_s"] = summary.wall_time_s;
+  manifest["ms_per_step"] = summary.ms_per_step;
+  manifest["snapshots"] = index.size();
+  finish_manifest(manifest, out, index, "completed", "");
+}
+
+// An interrupted run: the state after a whole step goes to out/checkpoint.bin (a restart from it continues
+// exactly); returns the reason for the manifest.
+template <int Dim, int Order>
+std::string write_interrupt_checkpoint(const std::filesystem::path& out, const CaseConfig& config,
+                                       const Stepper<Dim, Order>& stepper, const OutputSchedule& schedule,
+                                       const ProbeFile& probes, const PressureRecorder<Dim>& pressure,
+                                       const SnapshotIndex& index) {
+  RunProgress now;
+  now.case_source = config.source;
+  now.case_toml = config.resolved_toml;
+  now.dim = Dim;
+  now.time = stepper.time();
+  now.clock_error = stepper.clock_error();
+  now.n_steps = stepper.n_steps();
+  now.next_sample = schedule.next_sample;
+  now.last_sampled_step = schedule.last_sampled_step;
+  now.next_listed_snapshot = static_cast<std::int64_t>(schedule.next_listed_snapshot);
+  now.next_periodic_snapshot = schedule.next_periodic_snapshot;
+  now.max_cfl_seen = schedule.max_cfl_seen;
+  now.probe_rows = probes.content();
+  pressure.save(now);
+  for (const auto& [t, file] : index.entries()) {
+    now.snapshot_times.push_back(t);
+    now.snapshot_files.push_back(file);
+  }
+  const std::string checkpoint = (out / "checkpoint.bin").string();
+  write_checkpoint(checkpoint, now, stepper.particles());
+  return fmt::format("interrupted at step {}, t = {:.9g} s; checkpoint {} (continue with 'wcbsmpm run --restart {}')",
+                     stepper.n_steps(), stepper.time(), checkpoint, checkpoint);
+}
+
+// A failed step: the particle that failed it and the state, in out/snapshots/failure.vtu; returns the reason.
+template <int Dim, int Order>
+std::string record_failure(const std::filesystem::path& out, const Stepper<Dim, Order>& stepper) {
+  const auto& state = stepper.particles();
+  const std::size_t p = stepper.failure().particle;
+  const auto& x = state.x_p[p];
+  const auto& v = state.v_p[p];
+  const std::string reason =
+      fmt::format("{} at step {}, t = {:.9g} s: particle {} at x = ({}), v = ({}), rho = {:.9g}, p = {:.9g}",
+                  stepper.failure().what, stepper.n_steps(), stepper.time(), state.id_p[p],
+                  fmt::join(x.data(), x.data() + Dim, ", "), fmt::join(v.data(), v.data() + Dim, ", "),
+                  state.rho_p[p], state.pressure_p[p]);
+  write_snapshot_vtu(out / "snapshots/failure.vtu", state, stepper.time());
+  return reason;
+}
+
 template <int Dim, int Order>
 RunSummary run(const CaseConfig& config, const RunOptions& options) {
-  namespace fs = std::filesystem;
   const WeaklyCompressibleFluid fluid = make_fluid(config);
   Grid<Dim> grid = make_grid<Dim>(config);
   const bool restarting = !options.restart_from.empty();
@@ -67,64 +236,23 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const auto& state = stepper.particles();
   if (restarting) stepper.restore_clock(progress.time, progress.clock_error, progress.n_steps);
 
-  // Output folder and files: nothing is created before the case is valid.
-  const fs::path out = options.out_dir;
-  fs::create_directories(out / "snapshots");
-  for (const char* stale : {"probes.csv", "probes.partial.csv", "pressure.csv", "pressure.partial.csv", "particles.pvd",
-                            "manifest.json"})
-    fs::remove(out / stale);
-  if (!restarting) {
-    // A new run: the snapshots of an earlier run in this folder would mix with this one's.
-    fs::remove(out / "checkpoint.bin");
-    for (const auto& entry : fs::directory_iterator(out / "snapshots")) {
-      const std::string name = entry.path().filename().string();
-      const std::string ext = entry.path().extension().string();
-      if ((name.rfind("particles_", 0) == 0 || name == "failure.vtu") && (ext == ".vtu" || ext == ".csv")) fs::remove(entry.path());
-    }
-  }
-
-  const double g = std::abs(config.gravity_m_per_s2[1]);
+  const std::filesystem::path out = options.out_dir;
+  prepare_output_folder(out, restarting);
   const double h0 = config.reference_height_m;
-  const double time_scale = std::sqrt(g / h0);  // T* = t √(g/h0), eq. 18
-  nlohmann::json manifest = manifest_base(config, options);
-  manifest["status"] = "running";
-  if (restarting) manifest["restarted_from"] = {{"checkpoint", options.restart_from.string()}, {"step", progress.n_steps}};
-  manifest["grid"] = {{"cells", config.n_cells()}, {"spacing_m", std::vector<double>(spacing.data(), spacing.data() + Dim)},
-                      {"nominal_cell_m", config.cell_size_m}, {"dofs", stepper.grid().n_dofs()}};
-  manifest["n_particles"] = state.n_particles();
-  write_file_atomically(out / "manifest.json", manifest.dump(2) + "\n");
+  const double time_scale = std::sqrt(std::abs(config.gravity_m_per_s2[1]) / h0);  // T* = t √(g/h0), eq. 18
+  nlohmann::json manifest = start_manifest(config, options, restarting ? &progress : nullptr,
+                                           std::vector<double>(spacing.data(), spacing.data() + Dim),
+                                           stepper.grid().n_dofs(), state.n_particles());
 
-  std::vector<std::string> columns = {"t", "T_star", "L_star"};
-  for (const auto& gauge : config.gauges) columns.push_back("H_" + gauge.name);
-  for (const auto& gauge : config.gauges) columns.push_back("Htop_" + gauge.name);
-  for (const char* c : {"mass", "kinetic_energy", "max_speed", "rho_min", "rho_max", "front_x", "dt"}) columns.emplace_back(c);
-  if constexpr (Dim == 3) columns.insert(columns.end(), {"max_abs_vz", "max_abs_dz"});
-  std::vector<std::string> sensor_names;
-  for (const auto& probe : config.pressure_probes) sensor_names.push_back(probe.name);
-  for (const auto& name : sensor_names) columns.push_back("P_" + name);
-  std::vector<std::string> probe_comments = {"wcbsmpm probes: case " + config.source + ", git " + WCBSMPM_GIT_HASH,
-                    fmt::format("units: t s; T_star = t*sqrt(g/h0), L_star = front_x/h0, H_<gauge> = h/h0 (Htop_<gauge> without spray exclusion) with h0 = {} m, g = {} m/s^2", h0, g),
-                    std::string("units: mass kg (per metre of depth in 2D), kinetic_energy J, max_speed m/s, rho kg/m^3, front_x m, dt s") +
-                        (Dim == 3 ? "; max_abs_vz m/s and max_abs_dz m: largest |v_z| and |z - z0| of the particles (a one-cell slab of a 2D flow keeps them at round-off)" : ""),
-                    fmt::format("front: largest x of the fluid, spray beyond an x-gap > {} cells excluded; gauges: largest y within +-{:.6g} m of the gauge x, "
-                                "a particle more than {} cells above the next one below is spray",
-                                config.front_gap_cells, 0.5 * spacing[0], config.gauge_gap_cells)};
-  std::vector<std::string> pressure_comments = {probe_comments[0]};
-  if (!config.pressure_probes.empty()) {
-    const std::string what = "P_<sensor>: mean over the sensing face of the normal traction recovered from the wall's reaction on its "
-                             "DOFs during the step (Pa; 0 before the first step; solver/include/wcbsmpm/wall_pressure.hpp)";
-    probe_comments.push_back(what);
-    pressure_comments.push_back(fmt::format("units: t s; T_star = t*sqrt(g/h0) with h0 = {} m, g = {} m/s^2; {}", h0, g, what));
-    pressure_comments.push_back(fmt::format("Pmean_<sensor>: the mean of P_<sensor> over the steps since the previous row; "
-                                            "one row every {} s", config.pressure_interval_s));
-  }
-  ProbeFile probes = restarting ? ProbeFile(out, progress.probe_rows, columns.size()) : ProbeFile(out, probe_comments, columns);
-  PressureRecorder<Dim> pressure(make_pressure_probes<Dim>(config, stepper.grid()), sensor_names,
-                                 config.pressure_interval_s, time_scale, out, pressure_comments,
+  const ProbeLayout layout = probe_layout<Dim>(config, spacing[0]);
+  ProbeFile probes = restarting ? ProbeFile(out, progress.probe_rows, layout.columns.size())
+                                : ProbeFile(out, layout.probe_comments, layout.columns);
+  PressureRecorder<Dim> pressure(make_pressure_probes<Dim>(config, stepper.grid()), layout.sensor_names,
+                                 config.pressure_interval_s, time_scale, out, layout.pressure_comments,
                                  restarting ? &progress : nullptr);
   const Vec<Dim> gravity = make_vector<Dim>(config.gravity_m_per_s2);
+  OutputSchedule schedule = restarting ? OutputSchedule::resumed(progress) : OutputSchedule{};
   std::vector<double> scratch;
-  long long last_sampled_step = restarting ? progress.last_sampled_step : -1;
   double dt = config.time_step_s.value_or(0.0);
   auto sample = [&] {
     const double t = stepper.time();
@@ -138,12 +266,10 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     if constexpr (Dim == 3) row.insert(row.end(), {tot.max_abs_vz, tot.max_abs_dz});
     row.insert(row.end(), pressure.latest().begin(), pressure.latest().end());
     probes.row(row);
-    last_sampled_step = stepper.n_steps();
+    schedule.last_sampled_step = stepper.n_steps();
   };
 
   SnapshotIndex index;
-  std::size_t next_listed_snapshot = restarting ? static_cast<std::size_t>(progress.next_listed_snapshot) : 0;
-  long long next_periodic_snapshot = restarting ? progress.next_periodic_snapshot : 0;
   for (std::size_t i = 0; i < progress.snapshot_files.size(); ++i) index.add(progress.snapshot_times[i], progress.snapshot_files[i]);
   auto snapshot = [&] {
     const std::string name = fmt::format("snapshots/particles_{:09d}.vtu", stepper.n_steps());
@@ -152,49 +278,24 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       write_snapshot_csv(out / fmt::format("snapshots/particles_{:09d}.csv", stepper.n_steps()), state, stepper.time());
     index.add(stepper.time(), name);
   };
-  // Snapshot when t reaches a listed time or the next multiple of vtu_dt
-  // (within half a step, so that t = k Δt hits its time exactly once).
-  auto snapshot_due = [&](double half_step) {
-    bool due = false;
-    while (next_listed_snapshot < config.snapshot_times_s.size() &&
-           stepper.time() >= config.snapshot_times_s[next_listed_snapshot] - half_step) {
-      due = true;
-      ++next_listed_snapshot;
-    }
-    if (config.snapshot_interval_s > 0.0 &&
-        stepper.time() >= next_periodic_snapshot * config.snapshot_interval_s - half_step) {
-      due = true;
-      while (stepper.time() >= next_periodic_snapshot * config.snapshot_interval_s - half_step) ++next_periodic_snapshot;
-    }
-    return due;
-  };
-
-  auto finish = [&](const std::string& status, const std::string& reason) {
-    if (index.size()) index.write(out / "particles.pvd");
-    manifest["status"] = status;
-    if (!reason.empty()) manifest["failure"] = reason;
-    manifest["finished_utc"] = utc_now();
-    write_file_atomically(out / "manifest.json", manifest.dump(2) + "\n");
-  };
 
   stop_requested = false;
   using clock = std::chrono::steady_clock;
   const auto wall_start = clock::now();
-  double step_seconds = 0.0, max_cfl_seen = restarting ? progress.max_cfl_seen : 0.0;
-  long long next_sample = restarting ? progress.next_sample : 1;
+  double step_seconds = 0.0;
   auto last_progress = wall_start;
   const double c0 = config.sound_speed_m_per_s;
   if (config.cfl) dt = *config.cfl * h_min / (c0 + max_speed(state));
   if (!restarting) {
     sample();
-    if (snapshot_due(0.5 * dt)) snapshot();
+    if (schedule.snapshot_due(config, stepper.time(), 0.5 * dt)) snapshot();
   }
   const long long first_step = stepper.n_steps();
 
   while (stepper.time() < config.end_time_s - 0.5 * dt) {
     const double fastest = (config.cfl || stepper.n_steps() % 100 == 0) ? max_speed(state) : -1.0;
     if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + fastest), config.end_time_s - stepper.time());
-    if (fastest >= 0.0) max_cfl_seen = std::max(max_cfl_seen, dt * (c0 + fastest) / h_min);
+    if (fastest >= 0.0) schedule.max_cfl_seen = std::max(schedule.max_cfl_seen, dt * (c0 + fastest) / h_min);
 
     const auto t0 = clock::now();
     stepper.step(dt);
@@ -206,53 +307,24 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       const bool interrupted = !stepper.failure().failed;
       std::string reason;
       if (interrupted) {
-        // The state after a whole step: a restart from here continues exactly.
-        RunProgress now;
-        now.case_source = config.source;
-        now.case_toml = config.resolved_toml;
-        now.dim = Dim;
-        now.time = stepper.time();
-        now.clock_error = stepper.clock_error();
-        now.n_steps = stepper.n_steps();
-        now.next_sample = next_sample;
-        now.last_sampled_step = last_sampled_step;
-        now.next_listed_snapshot = static_cast<std::int64_t>(next_listed_snapshot);
-        now.next_periodic_snapshot = next_periodic_snapshot;
-        now.max_cfl_seen = max_cfl_seen;
-        now.probe_rows = probes.content();
-        pressure.save(now);
-        for (const auto& [t, file] : index.entries()) {
-          now.snapshot_times.push_back(t);
-          now.snapshot_files.push_back(file);
-        }
-        write_checkpoint(out / "checkpoint.bin", now, state);
+        reason = write_interrupt_checkpoint(out, config, stepper, schedule, probes, pressure, index);
         manifest["checkpoint"] = (out / "checkpoint.bin").string();
-        reason = fmt::format("interrupted at step {}, t = {:.9g} s; checkpoint {} (continue with 'wcbsmpm run --restart {}')",
-                             stepper.n_steps(), stepper.time(), (out / "checkpoint.bin").string(),
-                             (out / "checkpoint.bin").string());
       } else {
-        const std::size_t p = stepper.failure().particle;
-        const auto& x = state.x_p[p];
-        const auto& v = state.v_p[p];
-        reason = fmt::format("{} at step {}, t = {:.9g} s: particle {} at x = ({}), v = ({}), rho = {:.9g}, p = {:.9g}",
-                             stepper.failure().what, stepper.n_steps(), stepper.time(), state.id_p[p],
-                             fmt::join(x.data(), x.data() + Dim, ", "), fmt::join(v.data(), v.data() + Dim, ", "),
-                             state.rho_p[p], state.pressure_p[p]);
-        write_snapshot_vtu(out / "snapshots/failure.vtu", state, stepper.time());
+        reason = record_failure(out, stepper);
+        sample();  // the failed state, for inspection
       }
-      if (!interrupted) sample();  // the failed state, for inspection
       probes.abandon();
       pressure.abandon();
       manifest["n_steps"] = stepper.n_steps();
-      finish(interrupted ? "interrupted" : "failed", reason);
+      finish_manifest(manifest, out, index, interrupted ? "interrupted" : "failed", reason);
       throw RunFailure(reason, interrupted);
     }
 
-    if (stepper.time() >= next_sample * config.output_interval_s - 0.5 * dt) {
+    if (stepper.time() >= schedule.next_sample * config.output_interval_s - 0.5 * dt) {
       sample();
-      while (stepper.time() >= next_sample * config.output_interval_s - 0.5 * dt) ++next_sample;
+      while (stepper.time() >= schedule.next_sample * config.output_interval_s - 0.5 * dt) ++schedule.next_sample;
     }
-    if (snapshot_due(0.5 * dt)) snapshot();
+    if (schedule.snapshot_due(config, stepper.time(), 0.5 * dt)) snapshot();
 
     if (!options.quiet && (stepper.n_steps() & 255) == 0) {
       const auto now = clock::now();
@@ -266,7 +338,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       }
     }
   }
-  if (last_sampled_step != stepper.n_steps()) sample();  // the final state
+  if (schedule.last_sampled_step != stepper.n_steps()) sample();  // the final state
   probes.complete();
   pressure.complete();
   log::end_progress();
@@ -277,15 +349,10 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   summary.ms_per_step = 1e3 * step_seconds / static_cast<double>(std::max<long long>(1, stepper.n_steps() - first_step));
   summary.wall_time_s = std::chrono::duration<double>(clock::now() - wall_start).count();
   summary.n_particles = state.n_particles();
-  manifest["n_steps"] = summary.n_steps;
-  manifest["end_time_s"] = summary.end_time_s;
   manifest["time_step_s"] = config.time_step_s ? nlohmann::json(*config.time_step_s) : nlohmann::json("cfl");
-  manifest["max_cfl_observed"] = max_cfl_seen;
-  manifest["wall_time_s"] = summary.wall_time_s;
+  manifest["max_cfl_observed"] = schedule.max_cfl_seen;
   manifest["step_time_s"] = step_seconds;
-  manifest["ms_per_step"] = summary.ms_per_step;
-  manifest["snapshots"] = index.size();
-  finish("completed", "");
+  complete_manifest(manifest, out, index, summary);
   return summary;
 }
 
