@@ -43,6 +43,11 @@ wcbsmpm_gtest(dambreak_validation_test validation dambreak_validation_test.cpp)
 target_link_libraries(dambreak_validation_test PRIVATE wcbsmpm_validation)
 gtest_discover_tests(dambreak_validation_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_d002)
 
+# The impact-pressure definitions on synthetic sensor records and on the experiment's band (no run needed).
+wcbsmpm_gtest(impact_metrics_test validation impact_metrics_test.cpp)
+target_link_libraries(impact_metrics_test PRIVATE wcbsmpm_validation)
+gtest_discover_tests(impact_metrics_test PROPERTIES LABELS validation)
+
 # The pressure sensors S1-S4 of the three runs against Lobovský's Table 2 and Fig. 31 band (issue 18).
 wcbsmpm_gtest(impact_pressure_test validation impact_pressure_test.cpp)
 target_link_libraries(impact_pressure_test PRIVATE wcbsmpm_validation)
