@@ -255,7 +255,10 @@ std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
       for (const int order : options.orders) {
         std::vector<std::string> set = {
             fmt::format("basis.order={}", order), fmt::format("domain.cell={}", cell),
-            fmt::format("time.end={}", options.end_time_s), "output.snapshot_times=[]"};
+            fmt::format("time.end={}", options.end_time_s), "output.snapshot_times=[]",
+            // The wall pressure sensors sit on the shipped 0.02 m slab (a thinner one has no room for their
+            // faces); the step timed here does not read them.
+            "pressure_probe=[]"};
         if (dim == 3) {  // the paper's set-up: one cell thick at every Δ
           set.push_back(fmt::format("domain.size=[1.61, 0.6, {}]", cell));
           set.push_back(fmt::format("block[0].max=[0.6, 0.3, {}]", cell));

@@ -324,4 +324,24 @@ TEST(BenchCases, TheBenchVerbRunsOutsideTheProjectRoot) {
   std::filesystem::remove_all(dir);
 }
 
+/// Table 1's 3D rows set the slab to one cell at every Δ; at Δ = 0.01 m the shipped 3D case's wall pressure sensors
+/// (faces on its 0.02 m slab) would not fit, and the bench stopped as bad input before timing anything (the main
+/// job's bench, 2026-12-18). The bench drops the sensors: the 3D row at Δ = 0.01 m runs (q = 1, 20 steps).
+TEST(BenchCases, TheThreeDimensionalRowRunsOnASlabThinnerThanTheSensors) {
+  const auto dir = fresh_directory("wcbsmpm_bench_cli_3d_d001");
+  const std::string command = "cd '" + dir.string() + "' && '" + WCBSMPM_CLI +
+                              "' bench --dims 3 --orders 1 --cells 0.01 --end 2e-4 --window 5 --out '" +
+                              dir.string() + "' > '" + (dir / "log.txt").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream log(dir / "log.txt");
+  std::stringstream text;
+  text << log.rdbuf();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text.str();
+  std::ifstream csv(dir / "bench.csv");
+  std::stringstream rows;
+  rows << csv.rdbuf();
+  EXPECT_NE(rows.str().find("\n3,1,0.01,"), std::string::npos) << rows.str();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
