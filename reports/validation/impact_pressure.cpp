@@ -56,7 +56,6 @@ PressureRecord load_pressure_record(const std::string& folder) {
   const std::vector<double> t = verification::read_column(path, "t");
   if (t.size() >= 2) r.interval_s = t[1] - t[0];
   for (const char* s : sensors) {
-    r.raw[s] = verification::read_column(path, std::string("P_") + s);
     r.mean[s] = verification::read_column(path, std::string("Pmean_") + s);
   }
   return r;
@@ -89,16 +88,11 @@ ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double
     m.band_median_impulse_pa_s = impulse;
   }
   if (!m.present) return m;
-  m.filter_window_s = d.filter_cells * cell_m / (2.0 * std::sqrt(g * h0_m));
-  const auto k = static_cast<std::size_t>(std::max(1.0, std::round(m.filter_window_s / record.interval_s)));
-  const double p_scale = 1.0 / (rho0 * g * h0_m);
-  std::map<std::string, std::vector<double>> star, filtered;
-  for (const char* s : sensors) {
-    for (const double p : record.mean.at(s)) star[s].push_back(p * p_scale);
-    filtered[s] = centred_mean(star[s], k);
-  }
+  std::map<std::string, SensorSeries> series;
+  for (const char* s : sensors) series[s] = filtered_sensor_series(record, s, cell_m, h0_m, g, rho0, d);
+  m.filter_window_s = series["S2"].window_s;
   const std::vector<double>& t = record.t_star;
-  m.impact_t_star = first_above(t, filtered["S2"], d.impact_level);
+  m.impact_t_star = first_above(t, series["S2"].p_star_filtered, d.impact_level);
   for (const char* s : sensors) {
     SensorImpact si;
     si.sensor = s;
@@ -108,9 +102,9 @@ ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double
       si.impulse_pa_s = 0.0;
       for (std::size_t i = 0; i < t.size(); ++i) {
         if (t[i] < m.impact_t_star - d.before || t[i] > m.impact_t_star + d.after) continue;
-        si.peak_raw = std::max(si.peak_raw, star[s][i]);
-        if (filtered[s][i] > si.peak_filtered) {
-          si.peak_filtered = filtered[s][i];
+        si.peak_raw = std::max(si.peak_raw, series[s].p_star_raw[i]);
+        if (series[s].p_star_filtered[i] > si.peak_filtered) {
+          si.peak_filtered = series[s].p_star_filtered[i];
           si.t_peak_filtered = t[i];
         }
         si.impulse_pa_s += record.mean.at(s)[i] * record.interval_s;
@@ -126,7 +120,7 @@ ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double
     WindowMean w;
     w.begin = a;
     w.end = b;
-    w.simulated = mean_over(t, a, b, [&](std::size_t i) { return filtered["S2"][i]; });
+    w.simulated = mean_over(t, a, b, [&](std::size_t i) { return series["S2"].p_star_filtered[i]; });
     w.band_p2_5 = mean_over(band.t_star, a, b, [&](std::size_t i) { return band.p2_5[i]; });
     w.band_median = mean_over(band.t_star, a, b, [&](std::size_t i) { return band.median[i]; });
     w.band_p97_5 = mean_over(band.t_star, a, b, [&](std::size_t i) { return band.p97_5[i]; });

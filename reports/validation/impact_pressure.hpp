@@ -14,11 +14,11 @@
 
 namespace wcbsmpm::validation {
 
-/// A run's pressure.csv: P_<sensor> (the step's reading) and Pmean_<sensor> (the mean over the sampling interval),
-/// in Pa, at T*.
+/// A run's pressure.csv as the comparison reads it: Pmean_<sensor>, the mean over each sampling interval (Pa), at
+/// T*. (P_<sensor>, the sampled step's own reading, is in the file for inspection; nothing here uses it.)
 struct PressureRecord {
   std::vector<double> t_star;
-  std::map<std::string, std::vector<double>> raw, mean;
+  std::map<std::string, std::vector<double>> mean;
   double interval_s = 0.0;  ///< sampling interval (from the first two rows)
 };
 

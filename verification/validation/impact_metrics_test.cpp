@@ -30,7 +30,6 @@ v::PressureRecord pulse_record(double amplitude, double centre, double width, do
     const double p = amplitude * std::exp(-std::pow((T - centre) / width, 2)) + (T >= 3.0 ? plateau : 0.0);
     for (const auto& [s, k] : scale) {
       r.mean[s].push_back(k * p * rho_g_h);
-      r.raw[s].push_back(k * p * rho_g_h);
     }
   }
   return r;

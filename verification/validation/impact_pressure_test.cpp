@@ -3,6 +3,8 @@
 // history after the impact, and the probe's late consistency with the water depth at the wall. The misses are
 // known findings, asserted the way they are measured (verification/README.md, "Impact pressure"): a change that
 // meets a bound fails here, and the finding is turned into a plain bound.
+#include "validation/dambreak_metrics.hpp"
+#include "validation/experiment.hpp"
 #include "validation/impact_pressure.hpp"
 #include "validation/run_folder.hpp"
 
@@ -105,14 +107,10 @@ TEST_P(ImpactPressure, ImpactAfterTheBandKnownFinding) {
 /// (0.017 T*) + the time a 1.5 m/s tongue needs to press S2 beyond P* = 0.5 after touching (a few cells'
 /// travel, ~0.02 T*). Measured differences: 0.019 (q = 2), 0.024 (q = 3).
 TEST_P(ImpactPressure, ImpactWhenTheFrontReachesTheWall) {
-  const v::RunData run = v::load_run(run_folder(GetParam()));
-  const double wall = run.settings.wall_contact_l_star();
-  double arrival = std::nan("");
-  for (std::size_t i = 0; i < run.front.t_star.size(); ++i)
-    if (run.front.value[i] >= wall) {
-      arrival = run.front.t_star[i];
-      break;
-    }
+  // The front's wall arrival as the validation metrics define it (dambreak_metrics: first T* with L* at contact).
+  const double arrival =
+      v::compute_run_metrics(v::load_run(run_folder(GetParam())),
+                             v::load_experiment(WCBSMPM_REFERENCE_DIR)).front.arrival;
   ASSERT_TRUE(std::isfinite(arrival));
   EXPECT_NEAR(impact(GetParam()).impact_t_star, arrival, 0.05);
 }
