@@ -19,6 +19,7 @@ add_library(wcbsmpm_validation STATIC
   validation/validation_uncertainty.cpp
   validation/dambreak_quantities.cpp
   validation/grid_study.cpp
+  validation/input_uncertainty.cpp
   validation/impact_pressure.cpp)
 target_include_directories(wcbsmpm_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # wcbsmpm_verification_support is defined in verification/ (added later); the name resolves at generate time.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "validation/dambreak_quantities.hpp"
+#include "validation/input_uncertainty.hpp"
 
 namespace {
 
@@ -328,3 +329,86 @@ TEST(DambreakGridStudy, OnlyCompletedRunsOfThePapersSetUpEnter) {
 }
 
 }  // namespace
+
+// u_input (V&V 20) from the sensitivity runs: only runs at q = 2, Δ = 0.02 m that vary the gate speed (> 0)
+// or c (with its Δt) alone against the paper's set-up enter. Every SRQ of shifted_run is affine in δ with
+// slope 1 (or 2, the depth front; −2 the gauge arrivals), so a parameter's u is that slope times
+// (max δ − min δ)/(2√3) (uniform over the range), and u_input the root sum of squares over the parameters.
+TEST(InputUncertainty, OnlyRunsVaryingOneInputAloneAtTheStudysGridEnter) {
+  const v::Experiment e = synthetic_experiment();
+  std::vector<v::RunData> runs;
+  auto add = [&](const std::string& label, int q, double cell_m, double delta, auto&& change) {
+    v::RunData r = shifted_run(e, q, cell_m, delta);
+    r.label = label;
+    change(r.settings, r);
+    runs.push_back(std::move(r));
+  };
+  const auto none = [](v::RunSettings&, v::RunData&) {};
+  add("baseline", 2, 0.02, 0.01, none);
+  add("gate_3.46", 2, 0.02, 0.04, [](v::RunSettings& s, v::RunData&) { s.gate_speed_m_per_s = 3.46; });
+  add("c50", 2, 0.02, -0.02, [](v::RunSettings& s, v::RunData&) { s.sound_speed_m_per_s = 50.0; });
+  add("c200", 2, 0.02, 0.0, [](v::RunSettings& s, v::RunData&) {
+    s.sound_speed_m_per_s = 200.0;
+    s.fixed_dt_s = 5.0e-6;
+  });
+  // Runs that must stay out, each far off (δ = 0.5) so that letting one in changes every u.
+  constexpr double far = 0.5;
+  add("gate_instant", 2, 0.02, far, [](v::RunSettings& s, v::RunData&) { s.gate_speed_m_per_s = 0.0; });
+  add("gate_3.46_d0.01", 2, 0.01, far, [](v::RunSettings& s, v::RunData&) { s.gate_speed_m_per_s = 3.46; });
+  add("c50_q3", 3, 0.02, far, [](v::RunSettings& s, v::RunData&) { s.sound_speed_m_per_s = 50.0; });
+  add("gate_and_c", 2, 0.02, far, [](v::RunSettings& s, v::RunData&) {
+    s.gate_speed_m_per_s = 3.46;
+    s.sound_speed_m_per_s = 50.0;
+  });
+  add("c200_ppc3", 2, 0.02, far, [](v::RunSettings& s, v::RunData&) {  // c and the particles per cell
+    s.sound_speed_m_per_s = 200.0;
+    s.particles_per_cell = 3;
+  });
+  add("gate_3.46_centre", 2, 0.02, far, [](v::RunSettings& s, v::RunData&) {
+    s.gate_speed_m_per_s = 3.46;
+    s.gate_contact = "centre";
+  });
+  add("c50_stopped", 2, 0.02, far, [](v::RunSettings& s, v::RunData& r) {
+    s.sound_speed_m_per_s = 50.0;
+    r.status = "stopped";
+  });
+
+  nlohmann::json record;
+  const auto u = v::input_uncertainty(runs, e, record);
+  EXPECT_TRUE(record["measured"].get<bool>());
+  EXPECT_EQ(record["baseline"], "baseline");
+  EXPECT_EQ(record["parameters"]["gate_speed"]["runs"], nlohmann::json::array({"baseline", "gate_3.46"}));
+  EXPECT_EQ(record["parameters"]["sound_speed"]["runs"], nlohmann::json::array({"baseline", "c50", "c200"}));
+  // The δ ranges: gate {0.01, 0.04} → 0.03; c {0.01, −0.02, 0.0} → 0.03.
+  const double per_unit_slope = std::hypot(0.03, 0.03) / (2.0 * std::sqrt(3.0));
+  ASSERT_EQ(u.count("front_L_star_at_T_star_1.5"), 1u);
+  EXPECT_NEAR(u.at("front_L_star_at_T_star_1.5"), per_unit_slope, round_off);
+  EXPECT_NEAR(u.at("depth_front_L_star_at_T_star_1.5"), 2.0 * per_unit_slope, round_off);
+  EXPECT_NEAR(u.at("H3_mean_H_star"), per_unit_slope, round_off);
+  EXPECT_NEAR(record["quantities"]["front_L_star_at_T_star_1.5"]["gate_speed"]["u"].get<double>(),
+              0.03 / (2.0 * std::sqrt(3.0)), round_off);
+}
+
+TEST(InputUncertainty, AnSrqMissingFromOneSensitivityRunHasNone) {
+  const v::Experiment e = synthetic_experiment();
+  std::vector<v::RunData> runs{shifted_run(e, 2, 0.02, 0.01), shifted_run(e, 2, 0.02, 0.03)};
+  runs[1].settings.gate_speed_m_per_s = 3.46;
+  runs[1].front_depth = {};  // a run without the robust rules' columns: no depth-front SRQs
+  nlohmann::json record;
+  const auto u = v::input_uncertainty(runs, e, record);
+  EXPECT_NEAR(u.at("front_L_star_at_T_star_1.5"), 0.02 / (2.0 * std::sqrt(3.0)), round_off);
+  EXPECT_EQ(u.count("depth_front_L_star_at_T_star_1.5"), 0u);
+  EXPECT_TRUE(record["quantities"]["depth_front_L_star_at_T_star_1.5"]["u_input"].is_null());
+}
+
+TEST(InputUncertainty, NothingIsMeasuredWithoutABaselineOrWithoutAVariant) {
+  const v::Experiment e = synthetic_experiment();
+  nlohmann::json record;
+  std::vector<v::RunData> runs{shifted_run(e, 2, 0.01, 0.01)};  // the paper's set-up, but at Δ = 0.01 m
+  EXPECT_TRUE(v::input_uncertainty(runs, e, record).empty());
+  EXPECT_FALSE(record["measured"].get<bool>());
+  EXPECT_NE(record["note"].get<std::string>().find("no completed run"), std::string::npos);
+  runs = {shifted_run(e, 2, 0.02, 0.01)};
+  EXPECT_TRUE(v::input_uncertainty(runs, e, record).empty());
+  EXPECT_NE(record["note"].get<std::string>().find("no sensitivity run"), std::string::npos);
+}
