@@ -2,9 +2,8 @@
 # Builds the solver, runs the validation cases (reusing fresh outputs), and writes the validation report.
 #
 # Usage: reports/generate_report.sh [--quick] [--out DIR] [--jobs N] [--build DIR] [--no-build] [--convergence DIR]
-#   --quick        Δ = 0.04 m to T* = 8, a reduced grid study (to t = 0.5 s), the reduced convergence study and a
-#                  short benchmark: about 80 s once built on a quiet machine (70 s without the convergence study at
-#                  load 1.3–1.9; 110–142 s with it at load 4–5, 2026-12-18)
+#   --quick        Δ = 0.04 m to T* = 8, a reduced grid study (Δ = 0.06, 0.03, 0.015 m to t = 0.5 s), the reduced
+#                  convergence study and a short benchmark: under a minute once built on a quiet machine
 #   --out          output folder (default: report/ at the repository root)
 #   --jobs         cases run at once, one thread each (default 2, the machine's cores)
 #   --build        build tree (default build/release, configured by `cmake --preset release`)
@@ -18,7 +17,7 @@
 # The full report runs q = 1, 2, 3 at Δ = 0.04, 0.02, 0.01, 0.005 m to T* = 8 (the grid study of issue 16 on
 # all four), nine sensitivity variants (q = 2, Δ = 0.02 m) and the cost benchmark, longest cases first.
 # Quick mode runs q = 1, 2, 3 at Δ = 0.04 m to T* = 8 (figures, ledger) and, for the grid study only,
-# dambreak_q{q}_d{Δ}_end0.5s at Δ = 0.04, 0.02, 0.01 m to t = 0.5 s (T* = 2.86): the front L* at
+# dambreak_q{q}_d{Δ}_end0.5s at Δ = 0.06, 0.03, 0.015 m to t = 0.5 s (T* = 2.86): the front L* at
 # T* = 1, 1.5, 2, the front arrival (where the front reaches the wall by then), the gauges' first arrivals
 # and the front RMS; the gauge window means and RMS need T* = 5.5–6 and the report marks them not given.
 # A case is re-run only if its inputs or the solver binary changed since its last completed run (a stamp
@@ -111,9 +110,12 @@ if [ $quick = 1 ]; then
     runs+=("dambreak_q${1}_d${2}_end0.5s|$case_2d|basis.order=$1 domain.cell=$2 time.end=0.5 output.snapshot_times=[]")
     grid_runs+=("dambreak_q${1}_d${2}_end0.5s")
   }
-  for cell in 0.01 0.02; do for q in 3 1 2; do short $q $cell; done; done
+  # Δ = 0.06, 0.03, 0.015 m (ratio 2; 5, 10 and 20 cells over H, the water block on whole cells at each):
+  # 0.04, 0.02, 0.01 m took 87 s of the job on a quiet machine, 60 s of it the three runs at 0.01 m (22–31 s each;
+  # 10–13 s at 0.015 m).
+  for cell in 0.015 0.03; do for q in 3 1 2; do short $q $cell; done; done
   for q in 3 1 2; do paper $q 0.04; done
-  for q in 3 1 2; do short $q 0.04; done
+  for q in 3 1 2; do short $q 0.06; done
 else
   for q in 3 1 2; do paper $q 0.005; done
   runs+=("sensitivity_q3_d0.01_gauss|$case_2d|basis.order=3 domain.cell=0.01 block[0].placement=\"gauss\" block[0].ppc=3")
@@ -363,7 +365,7 @@ snapshot() {
   done
   echo "$1/snapshots/missing_t$2.csv"
 }
-# The grid study's finest Δ: its Figs. 4 and 5 get the ±U bars and bands (quick mode: 0.01 m, short runs only, no
+# The grid study's finest Δ: its Figs. 4 and 5 get the ±U bars and bands (quick mode: 0.015 m, short runs only, no
 # Fig. 4 or 5 at that Δ).
 unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/front_uncertainty.csv")
 gauge_unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/gauge_uncertainty.csv")

@@ -61,7 +61,7 @@ std::string summary(const json& d) {
                    "<a href=\"#claims\">claims ledger</a>).",
                    c["PASS"].get<int>(), c["FAIL"].get<int>(), c["INCONCLUSIVE"].get<int>());
   if (d["generated"]["mode"] == "quick")
-    s += " <strong>This is the quick report</strong> (Δ = 0.04 m, a grid study of runs to T* = 2.86, short benchmark): "
+    s += " <strong>This is the quick report</strong> (Δ = 0.04 m, a grid study at Δ = 0.06, 0.03, 0.015 m of runs to T* = 2.86, short benchmark): "
          "the claims and tolerances are judged at the paper's Δ = 0.02 m, so most verdicts here are INCONCLUSIVE or "
          "reported only. Run the full report for the verdicts.";
   s += "</p>\n<p>Where the solver and the paper or the experiment disagree, or a claim cannot be judged:</p>\n<ul class=\"findings\">\n";

@@ -140,7 +140,7 @@ std::string render_markdown(const json& d) {
   const json& c = d["verdict_counts"];
   s += fmt::format("**Claims: {} PASS, {} FAIL, {} INCONCLUSIVE.**{}\n\n", c["PASS"].get<int>(), c["FAIL"].get<int>(),
                    c["INCONCLUSIVE"].get<int>(),
-                   g["mode"] == "quick" ? " Quick mode (Δ = 0.04 m; the grid study on runs to T* = 2.86): the claims are judged at Δ = 0.02 m, run the full report." : "");
+                   g["mode"] == "quick" ? " Quick mode (Δ = 0.04 m; the grid study at Δ = 0.06, 0.03, 0.015 m on runs to T* = 2.86): the claims are judged at Δ = 0.02 m, run the full report." : "");
   s += "## Claims ledger\n\n| claim | verdict | numbers |\n|---|---|---|\n";
   for (const auto& cl : d["claims"])
   {
