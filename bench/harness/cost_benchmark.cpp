@@ -317,7 +317,7 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
       "schedule, the region's start and end) / the steps' wall time, over the timed windows; the largest "
       "over the threads and their mean\n"
       "# grid_update_fraction: the two grid updates' share of the steps (mean over the threads); the waits "
-      "at their closing barriers are in it, not in the wait fractions\n"
+      "at their closing barriers are in the wait fractions, not in it\n"
       "# status: ok, or failed (the run stopped at the step that failed, at simulated time failed_at_s, for "
       "the reason in failure; the timings are those of the windows before it)\n"
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"

@@ -138,11 +138,9 @@ class Stepper {
     grid_.clear(schedule_.clear_box(grid_));           // no barrier: the build's two come before P2G
     schedule_.build(weights_);
     scatter_particles_to_grid(particles_, weights_, schedule_, grid_, walls_.faces_in_contact_rule());  // steps 1–2
-    update_grid(dt, mass_threshold_, gravity_, walls_, grid_, schedule_.grid_box(grid_));  // steps 3–4
-    schedule_.end_grid_update();
+    update_grid(dt, mass_threshold_, gravity_, walls_, grid_, schedule_);          // steps 3–4
     grid_to_particles_and_remap(weights_, schedule_, dt, gate_, t_new, mass_threshold_, walls_, particles_,
                                 grid_);                                            // steps 5–6
-    schedule_.end_grid_update();                                                   // the remapped velocity
     update_stress_and_check(dt);                                                   // steps 7–9
     schedule_.leave_region();
   }

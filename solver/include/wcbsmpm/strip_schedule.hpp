@@ -256,13 +256,19 @@ class StripSchedule {
     account.last_sync = seconds_now();
     account.step.waiting += account.last_sync - region_start_;
   }
-  /// After a grid update (the kernel ends in its own barrier), each thread:
-  /// the time since its last sync point went to the grid update.
+  /// The barrier that ends a grid update (update_grid, remapped_velocity_on_grid),
+  /// each thread: the time since its last sync point went to the update, the
+  /// barrier's wait to waiting. A plain barrier for a schedule not prepared
+  /// for this team (a kernel called on its own).
   void end_grid_update() const {
-    Account& account = accounts_[static_cast<std::size_t>(thread_index())];
-    const double now = seconds_now();
-    account.step.grid += now - account.last_sync;
-    account.last_sync = now;
+    const auto t = static_cast<std::size_t>(thread_index());
+    if (t >= accounts_.size()) {
+#pragma omp barrier
+      return;
+    }
+    Account& account = accounts_[t];
+    account.step.grid += seconds_now() - account.last_sync;
+    account.last_sync = timed_barrier(account.step.waiting);
   }
   /// Last thing in the region, each thread.
   void leave_region() const { accounts_[static_cast<std::size_t>(thread_index())].finished = seconds_now(); }

@@ -137,10 +137,10 @@ void particles_to_grid(const Particles<Dim>& particles, const std::vector<Partic
 /// into them (SlipWalls::stop_motion_into_walls). DOFs lighter than
 /// mass_threshold (kg) are empty: zero velocity and acceleration. Each thread
 /// of a region updates the DOFs of its `box` (StripSchedule::grid_box), then
-/// the walls on them; one barrier.
+/// the walls on them; no barrier (the callers below end in one).
 template <int Dim>
-void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
-                 const DofBox<Dim>& box) {
+void update_grid_dofs(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls,
+                      Grid<Dim>& grid, const DofBox<Dim>& box) {
   grid.for_each_dof(box, [&](DofIndex I) {
     const double m_I = grid.m_I(I);
     auto a_I = grid.a_I(I);
@@ -154,7 +154,24 @@ void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, cons
     }
   });
   walls.stop_motion_into_walls(grid.a_v_I, 0, Grid<Dim>::padded, dt, grid.faces_touched_I, box);
+}
+
+/// update_grid_dofs on each thread's `box`, then one barrier.
+template <int Dim>
+void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
+                 const DofBox<Dim>& box) {
+  update_grid_dofs(dt, mass_threshold, gravity, walls, grid, box);
 #pragma omp barrier
+}
+
+/// update_grid_dofs on the schedule's grid_box, then its timed barrier
+/// (StripSchedule::end_grid_update: the update counts as grid time, the
+/// barrier's wait as waiting). The Stepper's form.
+template <int Dim>
+void update_grid(double dt, double mass_threshold, const Vec<Dim>& gravity, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
+                 const StripSchedule& schedule) {
+  update_grid_dofs(dt, mass_threshold, gravity, walls, grid, schedule.grid_box(grid));
+  schedule.end_grid_update();
 }
 
 /// The same on all DOFs, each thread of a region its Grid::thread_band.
@@ -231,9 +248,9 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
 
 /// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on
 /// v̄_I (SlipWalls::stop_remapped_velocity: the contact step 4 decided); each
-/// thread the DOFs of its box, as in update_grid().
+/// thread the DOFs of its box, as in update_grid_dofs(); no barrier.
 template <int Dim>
-void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid, const DofBox<Dim>& box) {
+void remapped_velocity_on_dofs(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid, const DofBox<Dim>& box) {
   grid.for_each_dof(box, [&](DofIndex I) {
     const double m_I = grid.m_I(I);
     if (m_I > mass_threshold)
@@ -242,7 +259,15 @@ void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& wall
       grid.v_bar_padded_I[I].setZero();
   });
   walls.stop_remapped_velocity(grid.v_bar_padded_I, 0, grid.a_v_I, Grid<Dim>::padded, grid.faces_touched_I, box);
-#pragma omp barrier
+}
+
+/// remapped_velocity_on_dofs on the schedule's grid_box, then its timed
+/// barrier (StripSchedule::end_grid_update).
+template <int Dim>
+void remapped_velocity_on_grid(double mass_threshold, const SlipWalls<Dim>& walls, Grid<Dim>& grid,
+                               const StripSchedule& schedule) {
+  remapped_velocity_on_dofs(mass_threshold, walls, grid, schedule.grid_box(grid));
+  schedule.end_grid_update();
 }
 
 /// Step 6 (eq. 13, MUSL remap): v̄_I = Σ m_p v_p^{k+1} S_Ip / m_I with the
@@ -252,7 +277,7 @@ void remap_velocity(const Particles<Dim>& particles, const std::vector<ParticleW
                     const StripSchedule& schedule, double mass_threshold, const SlipWalls<Dim>& walls,
                     Grid<Dim>& grid) {
   schedule.for_each_particle([&](std::size_t p) { scatter_remapped_momentum(particles, weights[p], p, grid); });
-  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule.grid_box(grid));
+  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule);
 }
 
 /// Steps 5 and 6 in one pass over the particles: each particle's update
@@ -269,7 +294,7 @@ void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>&
     grid_to_particle(grid, weights[p], dt, gate, t_new, walls, particles, p);
     scatter_remapped_momentum(particles, weights[p], p, grid);
   });
-  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule.grid_box(grid));
+  remapped_velocity_on_grid(mass_threshold, walls, grid, schedule);
 }
 
 /// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).
