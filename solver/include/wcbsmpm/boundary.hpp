@@ -47,7 +47,7 @@ struct WallContacts {
 /// laid against a wall (its centre half its spacing from it) meets it; the
 /// slack, 1e-9 of the box, absorbs the rounding of that centre.
 template <int Dim>
-std::uint8_t faces_touched(const Vec<Dim>& x, const Vec<Dim>& half_size, const Vec<Dim>& size) {
+inline std::uint8_t faces_touched(const Vec<Dim>& x, const Vec<Dim>& half_size, const Vec<Dim>& size) {
   std::uint8_t bits = 0;
   for (int a = 0; a < Dim; ++a) {
     const double slack = 1.0e-9 * size[a];
