@@ -299,7 +299,7 @@ void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>&
 
 /// Velocity gradient Σ_I v̄_I ⊗ ∇S_Ip at one particle (the sum inside eq. 14).
 template <int Dim, int Order>
-Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w) {
+inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w) {
   // Row by row: Σ_a v̄ ⊗ ∇S = (S_t Σ_a dS_x v̄) e_xᵀ + Σ_k dS_t[k] (Σ_a S_x v̄) e_{k+1}ᵀ.
   // L is summed with padded columns (register-wide) and cut to Dim × Dim.
   using Padded = typename Grid<Dim>::Padded;
