@@ -37,7 +37,7 @@ Ledger make_ledger(const std::vector<RunData>& runs, const std::vector<RunMetric
   return l;
 }
 
-bool is_paper_cell(double cell_m) { return std::abs(cell_m - paper_cell_m) < 1e-9; }
+bool is_paper_cell(double cell_m) { return same_cell(cell_m, paper_cell_m); }
 
 std::string run_scope(const RunSettings& s) { return fmt::format("q = {}, Δ = {:g} m", s.order, s.cell_m); }
 

@@ -14,7 +14,6 @@ namespace {
 using nlohmann::json;
 
 /// Two nominal Δ closer than this (m) are the same grid (they are printed with a few digits).
-constexpr double same_cell_m = 1e-9;
 
 std::string num(double v, const char* spec = "{:.5g}") {
   return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string("—");
@@ -149,7 +148,7 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
   for (const auto& r : runs) {
     auto& same = by_order[r.order];
     for (const RunQuantities* o : same)
-      if (std::abs(o->cell_m - r.cell_m) < same_cell_m)
+      if (same_cell(o->cell_m, r.cell_m))
         throw std::runtime_error(fmt::format("grid study: two runs with q = {} and Δ = {:g} m: {} and {}", r.order,
                                              r.cell_m, o->folder, r.folder));
     if (r.values.size() != runs.front().values.size() ||

@@ -11,9 +11,6 @@ namespace wcbsmpm::validation {
 
 namespace {
 
-/// Two nominal Δ closer than this (m) are the same grid.
-constexpr double same_cell_m = 1e-9;
-
 /// An input parameter of the V&V 20 u_input and how a run varies it alone.
 struct InputParameter {
   const char* name;
@@ -51,7 +48,7 @@ std::map<std::string, double> input_uncertainty(const std::vector<RunData>& data
                                                 nlohmann::json& record) {
   const auto at_input_grid = [](const RunData& r) {
     return r.status == "completed" && r.settings.order == input_study_order &&
-           std::abs(r.settings.cell_m - input_study_cell_m) < same_cell_m;
+           same_cell(r.settings.cell_m, input_study_cell_m);
   };
   const RunData* baseline = nullptr;
   for (const auto& r : data)
@@ -113,6 +110,5 @@ std::map<std::string, double> input_uncertainty(const std::vector<RunData>& data
   record["measured"] = !u_input.empty();
   return u_input;
 }
-
 
 }  // namespace wcbsmpm::validation

@@ -5,12 +5,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace wcbsmpm::validation {
+
+/// Two nominal cell sizes (case.domain.cell, m) closer than this are the same grid.
+inline constexpr double same_cell_m = 1e-9;
+inline bool same_cell(double a_m, double b_m) { return std::abs(a_m - b_m) < same_cell_m; }
 
 /// The settings of a run that the metrics and claims depend on, read from
 /// the manifest's resolved "case" (so --set overrides are taken into account).

@@ -328,8 +328,6 @@ TEST(DambreakGridStudy, OnlyCompletedRunsOfThePapersSetUpEnter) {
   EXPECT_EQ(study.skipped.size(), 2u);
 }
 
-}  // namespace
-
 // u_input (V&V 20) from the sensitivity runs: only runs at q = 2, Δ = 0.02 m that vary the gate speed (> 0)
 // or c (with its Δt) alone against the paper's set-up enter. Every SRQ of shifted_run is affine in δ with
 // slope 1 (or 2, the depth front; −2 the gauge arrivals), so a parameter's u is that slope times
@@ -412,3 +410,5 @@ TEST(InputUncertainty, NothingIsMeasuredWithoutABaselineOrWithoutAVariant) {
   EXPECT_TRUE(v::input_uncertainty(runs, e, record).empty());
   EXPECT_NE(record["note"].get<std::string>().find("no sensitivity run"), std::string::npos);
 }
+
+}  // namespace
