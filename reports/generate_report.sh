@@ -292,7 +292,9 @@ if [ -f "$out/bench/stamp" ] && [ "$(cat "$out/bench/stamp")" = "$bench_stamp" ]
 else
   rm -f "$out/bench/bench.csv" "$out/bench/stamp"
   load_before=$(cut -d' ' -f1-3 /proc/loadavg)
-  if [ $quick = 1 ]; then bench_args=(--end 0.02 --cells 0.04); else bench_args=(--end 0.2); fi
+  # Full: the first 0.1 s of flow (10 000 steps per configuration, 2D and 3D): 3 min serial on a slow machine
+  # (the 3D Δ = 0.01 m rows are two thirds of it), half of --end 0.2 (355 s there, which put the job over 30 min).
+  if [ $quick = 1 ]; then bench_args=(--end 0.02 --cells 0.04); else bench_args=(--end 0.1); fi
   # Exit status 2: bench.csv is written and some configuration's run failed; the report shows that row
   # as failed and the cost claims do not judge it, so the report goes on.
   bench_status=0

@@ -4,24 +4,32 @@
 # probes.csv, manifest.json and the CSV snapshots at t = 0 and 0.5 s.
 #
 # Sanitizer-sized (WCBSMPM_SANITIZER_SIZED, set by the debug-asan preset): ASan + UBSan make the solver about 16
-# times slower (q = 1, Δ = 0.04 m column: 1.5 s Release, 24.6 s sanitised), and the full label would take about
-# 28 min on 2 cores. That build runs every check of the label, with the same tolerances, on shorter runs: the
-# column to 0.1 s (8 acoustic periods 4h/c) instead of 0.5 s, Δ = 0.04 and 0.02 m (no 0.01 m), and the
-# settling start to 0.25 s (20 acoustic periods) instead of 2 s. The checks read the end time and the cells from
-# the definitions below. (The settling run at q = 3 to 0.5 s took 193 s sanitised, the longest test of the step.)
+# times slower (q = 1, Δ = 0.04 m column: 1.5 s Release, 24.6 s sanitised), and the full label would take about 28
+# min on 2 cores. That build looks for memory errors and undefined behaviour on every code path of the label, not
+# for the physics verdicts, which the Release ctest gives at full size: it runs every check of the column and the
+# settling start, with the same tolerances, on shorter runs — the column to 0.05 s (4 acoustic periods 4h/c) instead
+# of 0.5 s, Δ = 0.04 and 0.02 m (no 0.01 m), the settling start to 0.12 s (10 periods; its check reads the last 0.1
+# s) instead of 2 s, the paper's q = 3 layout to 0.1 s (its circulation needs that long to grow more at Δ = 0.02 m
+# than at 0.04 m: at 0.05 s it is still 0.013 against 0.014 m/s) — and leaves out the one-cell slab, whose finding
+# needs 0.2 s of growth (the three slab runs took 305 s sanitised, the q = 3 column at Δ = 0.02 m to 0.1 s 158 s:
+# the longest tests of the step; the slab's 3D q = 3 code paths run sanitised in the transfer label's wall tests).
 if(WCBSMPM_SANITIZER_SIZED)
-  set(_column_end 0.1)
-  set(_settling_end 0.25)
+  set(_column_end 0.05)
+  set(_paper_end 0.1)
+  set(_settling_end 0.12)
   set(_cells 004 002)
   set(_finest_cell 0.02)
 else()
   set(_column_end 0.5)
+  set(_paper_end 0.5)
   set(_settling_end 2.0)
   set(_cells 004 002 001)
   set(_finest_cell 0.01)
 endif()
 set(_snap output.snapshot_times=[0,${_column_end}] output.snapshot_csv=true time.end=${_column_end})
-set(_run_sizes WCBSMPM_COLUMN_END_S=${_column_end} WCBSMPM_SETTLING_END_S=${_settling_end}
+set(_paper_snap output.snapshot_times=[0,${_paper_end}] output.snapshot_csv=true time.end=${_paper_end})
+set(_run_sizes WCBSMPM_COLUMN_END_S=${_column_end} WCBSMPM_PAPER_COLUMN_END_S=${_paper_end}
+               WCBSMPM_SETTLING_END_S=${_settling_end}
                WCBSMPM_FINEST_CELL_M=${_finest_cell})
 # The q = 3 fix (verification/README.md): Gauss–Legendre placement, 3 particles per cell per axis.
 set(_q3_fix "block[0].placement=\"gauss\"" block[0].ppc=3)
@@ -48,7 +56,7 @@ endforeach()
 # reported in verification/README.md).
 foreach(d 004 002)
   wcbsmpm_case_run(hydrostatic_q3_paper_d${d} hydrostatic_column.toml LABELS hydrostatic GROUP hydrostatic_q3_paper
-    SET basis.order=3 domain.cell=${_cell_${d}} ${_snap})
+    SET basis.order=3 domain.cell=${_cell_${d}} ${_paper_snap})
 endforeach()
 
 # Settling start (uniform density ρ0, P = 0 everywhere) at Δ = 0.04 m to 2 s,
@@ -87,11 +95,13 @@ gtest_discover_tests(settling_column_test PROPERTIES LABELS hydrostatic FIXTURES
 wcbsmpm_gtest(wall_quadrature_test hydrostatic wall_quadrature_test.cpp particle_placement_test.cpp)
 gtest_discover_tests(wall_quadrature_test PROPERTIES LABELS hydrostatic)
 
-# The one-cell slab in tension (issue 17, verification/README.md "The one-cell slab"): the same column at rest
-# hanging in tension and standing in compression, q = 3 and q = 2, to 0.2 s.
-wcbsmpm_case_run(slab_tension_q3 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension)
-wcbsmpm_case_run(slab_compression_q3 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension
-  SET "gravity=[0.0,-500.0,0.0]")
-wcbsmpm_case_run(slab_tension_q2 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension SET basis.order=2)
-wcbsmpm_gtest(slab_tension_test hydrostatic slab_tension_test.cpp)
-gtest_discover_tests(slab_tension_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED slab_tension)
+if(NOT WCBSMPM_SANITIZER_SIZED)
+  # The one-cell slab in tension (issue 17, verification/README.md "The one-cell slab"): the same column at rest
+  # hanging in tension and standing in compression, q = 3 and q = 2, to 0.2 s.
+  wcbsmpm_case_run(slab_tension_q3 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension)
+  wcbsmpm_case_run(slab_compression_q3 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension
+    SET "gravity=[0.0,-500.0,0.0]")
+  wcbsmpm_case_run(slab_tension_q2 tension_slab_3d.toml LABELS hydrostatic GROUP slab_tension SET basis.order=2)
+  wcbsmpm_gtest(slab_tension_test hydrostatic slab_tension_test.cpp)
+  gtest_discover_tests(slab_tension_test PROPERTIES LABELS hydrostatic FIXTURES_REQUIRED slab_tension)
+endif()

@@ -41,7 +41,7 @@ TEST(PaperCubicConfiguration, FailsThePressureAndSpeedBounds) {
     SCOPED_TRACE(r.name);
     const RunOutputs run = RunOutputs::named(WCBSMPM_RUNS_DIR, r.name);
     ASSERT_EQ(run.status(), "completed");
-    ASSERT_GE(run.probe("t").back(), WCBSMPM_COLUMN_END_S - 1e-9);
+    ASSERT_GE(run.probe("t").back(), WCBSMPM_PAPER_COLUMN_END_S - 1e-9);
     EXPECT_GT(pressure_error(run), tolerance::pressure_l2);
     EXPECT_GT(final_max_speed(run), tolerance::max_speed_m_per_s);
   }

@@ -10,6 +10,13 @@ wcbsmpm_gtest(step_allocation_test reliability step_allocation_test.cpp)
 gtest_discover_tests(step_allocation_test PROPERTIES LABELS reliability)
 
 wcbsmpm_gtest(interrupt_restart_test reliability interrupt_restart_test.cpp)
+# The dam break each run simulates: 0.25 s (25 000 steps, about a second in Release, long enough to be caught in
+# its first third); the sanitizer-sized build, 16 times slower, 0.1 s (the run, cut and restart took 100 s to 0.25 s).
+if(WCBSMPM_SANITIZER_SIZED)
+  target_compile_definitions(interrupt_restart_test PRIVATE WCBSMPM_RUN_END_S="0.1")
+else()
+  target_compile_definitions(interrupt_restart_test PRIVATE WCBSMPM_RUN_END_S="0.25")
+endif()
 gtest_discover_tests(interrupt_restart_test PROPERTIES LABELS reliability)
 
 wcbsmpm_gtest(output_folder_test reliability output_folder_test.cpp)

@@ -48,8 +48,8 @@ int wait_exit(pid_t pid) {
 
 std::vector<std::string> run_args(const fs::path& out) {
   return {WCBSMPM_CLI, "run", std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300.toml", "--out", out.string(),
-          "--quiet", "--set", "domain.cell=0.04", "--set", "time.end=0.25", "--set", "output.vtu_dt=0.05",
-          "--set", "output.snapshot_times=[]"};
+          "--quiet", "--set", "domain.cell=0.04", "--set", std::string("time.end=") + WCBSMPM_RUN_END_S,
+          "--set", "output.vtu_dt=0.05", "--set", "output.snapshot_times=[]"};
 }
 
 TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
