@@ -207,6 +207,38 @@ std::string write_interrupt_checkpoint(const std::filesystem::path& out, const C
                      stepper.n_steps(), stepper.time(), checkpoint, checkpoint);
 }
 
+// One row of probes.csv (SPEC §6; the columns of probe_layout): t, T*, the front L* and the gauges' H* by each rule,
+// the totals, Δt, in 3D the z motion, and the wall sensors' latest means.
+template <int Dim>
+std::vector<double> probe_row(const Particles<Dim>& state, const CaseConfig& config, const Grid<Dim>& grid, double t,
+                              double dt, double time_scale, const std::vector<double>& pressures,
+                              std::vector<double>& scratch) {
+  const double dx = grid.spacing()[0], h0 = config.reference_height_m;
+  const double slab_depth = Dim == 3 ? grid.size()[Dim - 1] : 1.0;  // V_p is an area in 2D
+  const double front = surge_front(state, config.front_gap_cells * dx, scratch);
+  std::vector<double> row = {t, t * time_scale, front / h0};
+  for (const auto& gauge : config.gauges)
+    row.push_back(water_level(state, gauge.x_m, 0.5 * dx, config.gauge_gap_cells * dx, scratch) / h0);
+  for (const auto& gauge : config.gauges) row.push_back(top_of_band(state, gauge.x_m, 0.5 * dx) / h0);
+  for (const auto& gauge : config.gauges) row.push_back(volume_depth(state, gauge.x_m, dx, slab_depth) / h0);
+  row.push_back(depth_front(state, grid.size()[0], dx, slab_depth, config.front_depth_m, scratch) / h0);
+  const Totals tot = totals(state, scratch);
+  for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt})
+    row.push_back(v);
+  if constexpr (Dim == 3) row.insert(row.end(), {tot.max_abs_vz, tot.max_abs_dz});
+  row.insert(row.end(), pressures.begin(), pressures.end());
+  return row;
+}
+
+// The progress line on stderr: step, t, T*, share of the run, mean ms per step so far and the ETA from the simulated
+// time this process has advanced (t_resumed: where a restart began) in elapsed_s.
+std::string progress_line(long long n_steps, double t, double end_s, double time_scale, double ms_per_step,
+                          double elapsed_s, double t_resumed) {
+  const double eta = elapsed_s * (end_s - t) / (t - t_resumed);
+  return fmt::format("step {} t = {:.4f} s T* = {:.3f} ({:.0f}%) {:.4f} ms/step ETA {:.0f} s", n_steps, t,
+                     t * time_scale, 100.0 * t / end_s, ms_per_step, eta);
+}
+
 // A failed step: the particle that failed it and the state, in out/snapshots/failure.vtu; returns the reason.
 template <int Dim, int Order>
 std::string record_failure(const std::filesystem::path& out, const Stepper<Dim, Order>& stepper) {
@@ -258,22 +290,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   const Vec<Dim> gravity = make_vector<Dim>(config.gravity_m_per_s2);
   OutputSchedule schedule = restarting ? OutputSchedule::resumed(progress) : OutputSchedule{};
   std::vector<double> scratch;
-  const double slab_depth = Dim == 3 ? stepper.grid().size()[Dim - 1] : 1.0;  // V_p is an area in 2D
   double dt = config.time_step_s.value_or(0.0);
   auto sample = [&] {
-    const double t = stepper.time();
-    const double front = surge_front(state, config.front_gap_cells * spacing[0], scratch);
-    std::vector<double> row = {t, t * time_scale, front / h0};
-    for (const auto& gauge : config.gauges)
-      row.push_back(water_level(state, gauge.x_m, 0.5 * spacing[0], config.gauge_gap_cells * spacing[0], scratch) / h0);
-    for (const auto& gauge : config.gauges) row.push_back(top_of_band(state, gauge.x_m, 0.5 * spacing[0]) / h0);
-    for (const auto& gauge : config.gauges) row.push_back(volume_depth(state, gauge.x_m, spacing[0], slab_depth) / h0);
-    row.push_back(depth_front(state, stepper.grid().size()[0], spacing[0], slab_depth, config.front_depth_m, scratch) / h0);
-    const Totals tot = totals(state, scratch);
-    for (const double v : {tot.mass, tot.kinetic_energy, tot.max_speed, tot.min_density, tot.max_density, front, dt}) row.push_back(v);
-    if constexpr (Dim == 3) row.insert(row.end(), {tot.max_abs_vz, tot.max_abs_dz});
-    row.insert(row.end(), pressure.latest().begin(), pressure.latest().end());
-    probes.row(row);
+    probes.row(probe_row(state, config, stepper.grid(), stepper.time(), dt, time_scale, pressure.latest(), scratch));
     schedule.last_sampled_step = stepper.n_steps();
   };
 
@@ -339,10 +358,8 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       if (now - last_progress > std::chrono::seconds(2)) {
         last_progress = now;
         const double ms = 1e3 * step_seconds / static_cast<double>(stepper.n_steps() - first_step);
-        const double elapsed = std::chrono::duration<double>(now - wall_start).count();
-        const double eta = elapsed * (config.end_time_s - stepper.time()) / (stepper.time() - progress.time);
-        log::progress(fmt::format("step {} t = {:.4f} s T* = {:.3f} ({:.0f}%) {:.4f} ms/step ETA {:.0f} s", stepper.n_steps(),
-                                  stepper.time(), stepper.time() * time_scale, 100.0 * stepper.time() / config.end_time_s, ms, eta));
+        log::progress(progress_line(stepper.n_steps(), stepper.time(), config.end_time_s, time_scale, ms,
+                                    std::chrono::duration<double>(now - wall_start).count(), progress.time));
       }
     }
   }
