@@ -2,8 +2,8 @@
 # The README's test command: install dependencies, build (Release), run the whole ctest suite, then
 # ci/sanitize.sh (ASan + UBSan) and the case-loader fuzzer for 60 s (ci/fuzz.sh).
 # Usage: ci/test.sh [--fast] [CTEST ARGS...]   (--fast: the Release ctest only; arguments go to that ctest)
-# About 26–30 minutes on a fresh 2-core machine (installs ≈ 0–2, Release build ≈ 4.7–5.5, ctest ≈ 2.7–3.2, sanitizer build
-# and tests ≈ 15–17, fuzzer ≈ 1.5; a fresh clone of git c5b4b55 took 26 min 19 s on 2026-12-17, packages installed).
+# About 28 minutes on a fresh 2-core machine as slow as CI's (installs ≈ 0–2, Release build ≈ 7, ctest ≈ 5, sanitizer
+# build and tests ≈ 15, fuzzer ≈ 1.5; a fresh clone of git 8d5cb17 took 28.0 min on 2026-12-22, packages installed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fast=0
