@@ -181,6 +181,8 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
       double wait_sum = 0.0, grid_sum = 0.0;
       for (int t = 0; t < threads[i]; ++t) {
         const ThreadTimes times = steppers[i]->thread_times(t);
+        auto& at = row.wait_fraction_at.emplace_back();
+        for (std::size_t k = 0; k < n_sync_points; ++k) at[k] = times.waiting_at[k] / step_s;
         row.wait_fraction_max = std::max(row.wait_fraction_max, times.waiting / step_s);
         wait_sum += times.waiting / step_s;
         grid_sum += times.grid / step_s;
@@ -333,6 +335,29 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
         r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum,
         r.wait_fraction_max, r.wait_fraction_mean, r.grid_update_fraction, r.failure.empty() ? "ok" : "failed", r.failure.empty() ? "" : fmt::format("{:.6g}", r.failed_at_s),
         r.failure);
+  return text;
+}
+
+std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions) {
+  std::string text =
+      "# wcbsmpm bench: where the threads of a step wait (the rows of bench.csv with more than one thread)\n" +
+      conditions_header(conditions) +
+      "# per thread and sync point, in the order a step passes them: region_start (a worker's wake-up), the "
+      "schedule build's two barriers (binning, ordering), P2G's strip flags and closing barrier, the grid "
+      "update's barrier, G2P + remap's flags and barrier, the remapped velocity's barrier, region_end (the "
+      "join)\n"
+      "# wait_fraction: the thread's wait there / the steps' wall time, over the timed windows (a thread's "
+      "rows add up to its wait fraction in bench.csv); us_per_step: wait_fraction × bench.csv's ms_per_step_mean, "
+      "in microseconds\n"
+      "dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step\n";
+  for (const auto& r : rows) {
+    if (r.threads < 2) continue;
+    for (std::size_t t = 0; t < r.wait_fraction_at.size(); ++t)
+      for (std::size_t k = 0; k < n_sync_points; ++k)
+        text += fmt::format("{},{},{},{},{},{},{:.5f},{:.4g}\n", r.dim, r.order, r.cell_m, r.threads, t,
+                            sync_point_names[k], r.wait_fraction_at[t][k],
+                            1e3 * r.wait_fraction_at[t][k] * r.ms_per_step_mean);
+  }
   return text;
 }
 

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <csignal>
+#include <type_traits>
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
@@ -103,7 +104,11 @@ int main(int argc, char** argv) {
       "  closing barriers' waits excluded: those are in the wait fractions),\n"
       "  status (ok or failed),failed_at_s,failure (the step check that failed). A run\n"
       "  that fails stops there and keeps its row, timed over the windows before the failure; the\n"
-      "  other configurations still run, and the command exits with 2 after writing them all. Prints\n"
+      "  other configurations still run, and the command exits with 2 after writing them all. Also\n"
+      "  writes DIR/bench_waits.csv: for each row of more than one thread, each thread's wait at each\n"
+      "  sync point of the step (region_start, binning, ordering, p2g_flags, p2g_barrier,\n"
+      "  grid_update_barrier, g2p_remap_flags, g2p_remap_barrier, remapped_velocity_barrier,\n"
+      "  region_end): dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step. Prints\n"
       "  the table; with several --threads also each row's speed-up over the 1-thread row (ratio of\n"
       "  the medians) and whether its result is bit-identical to it.\n"
       "* Scaling (--scaling): the 2D case at cell 0.02 m with the box, the water block and the gate x\n"
@@ -122,7 +127,7 @@ int main(int argc, char** argv) {
       "The cases are the shipped dam breaks, read from verification/cases under the working directory\n"
       "when it has one, else from the source tree the binary was built from (--cases to point elsewhere).\n"
       "Example: wcbsmpm bench --out b --dims 2,3 --orders 1,2,3 --cells 0.01 --threads 1,2 --end 0.1");
-  bench->add_option("--out", bench_out, "output folder for bench.csv and scaling.csv")->capture_default_str();
+  bench->add_option("--out", bench_out, "output folder for bench.csv, bench_waits.csv and scaling.csv")->capture_default_str();
   bench->add_option("--end", bench_options.end_time_s, "Table 1: simulated time per configuration (s)")
       ->capture_default_str();
   bench->add_option("--dims", bench_options.dims, "Table 1: dimensions")
@@ -197,28 +202,33 @@ int main(int argc, char** argv) {
         bench_options.case_3d = wcbsmpm::bench_case_path(wcbsmpm::bench_case_3d_name, bench_cases_dir);
       const auto log_info = [](const std::string& m) { wcbsmpm::log::info(m); };
       const std::filesystem::path out(bench_out);
-      // One study: its rows, timed between two load readings, written to DIR/csv_name and printed.
-      const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text) {
+      // One study: its rows, timed between two load readings, written to DIR/csv_name (and, with a second
+      // pair, to DIR/more_name) and printed.
+      const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text, const char* more_name,
+                                 auto more_csv) {
         wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
                                             wcbsmpm::load_average(), ""};
         const auto rows = study(bench_options, log_info);
         conditions.load_after = wcbsmpm::load_average();
         std::filesystem::create_directories(out);
         wcbsmpm::write_file_atomically(out / csv_name, csv(rows, conditions));
+        if constexpr (!std::is_null_pointer_v<decltype(more_csv)>)
+          wcbsmpm::write_file_atomically(out / more_name, more_csv(rows, conditions));
         std::fputs(text(rows).c_str(), stdout);
         return rows;
       };
       int failed = 0;
       if (!bench_scaling || bench_table1)
         for (const auto& r : run_study("bench.csv", wcbsmpm::run_cost_benchmark, wcbsmpm::cost_table_csv,
-                                       wcbsmpm::cost_table_text))
+                                       wcbsmpm::cost_table_text, "bench_waits.csv", wcbsmpm::cost_waits_csv))
           if (!r.failure.empty()) {
             ++failed;
             std::fprintf(stderr, "error: bench: %dD q = %d Δ = %g m on %d thread(s) failed at t = %g s: %s\n", r.dim,
                          r.order, r.cell_m, r.threads, r.failed_at_s, r.failure.c_str());
           }
       if (bench_scaling)
-        run_study("scaling.csv", wcbsmpm::run_scaling_benchmark, wcbsmpm::scaling_table_csv, wcbsmpm::scaling_table_text);
+        run_study("scaling.csv", wcbsmpm::run_scaling_benchmark, wcbsmpm::scaling_table_csv, wcbsmpm::scaling_table_text,
+                  nullptr, nullptr);
       // The other rows are written and printed; a failed configuration still fails the command.
       return failed > 0 ? exit_run_failed : 0;
     } catch (const wcbsmpm::CaseError& e) {

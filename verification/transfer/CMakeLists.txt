@@ -10,6 +10,10 @@ gtest_discover_tests(single_particle_transfer_test PROPERTIES LABELS transfer
 wcbsmpm_gtest(fused_passes_test transfer fused_passes_test.cpp)
 gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)
 
+# The step's barrier (TeamBarrier): nobody leaves before all arrive, writes before it are seen after it; 1–4 threads.
+wcbsmpm_gtest(team_barrier_test transfer team_barrier_test.cpp)
+gtest_discover_tests(team_barrier_test PROPERTIES LABELS transfer PROCESSORS 2)
+
 # The stepper's reordering of the particles for locality: fields move with their particle, ids name them.
 wcbsmpm_gtest(particle_order_test transfer particle_order_test.cpp)
 gtest_discover_tests(particle_order_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)

@@ -191,6 +191,62 @@ TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameStep
   EXPECT_EQ(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).front().state_checksum, rows[0].state_checksum);
 }
 
+/// bench_waits.csv itemises bench.csv's wait fractions: each thread's waits per sync point of the step must add up
+/// to its total (a wait counted in the total and at no sync point, or at two, fails it), every barrier of the step
+/// must have been timed on every thread (two clock reads around a barrier that all threads pass 60 times differ),
+/// and the file has one row per thread and sync point of each configuration of more than one thread, in the
+/// order a step passes them.
+TEST(BenchWaits, ItemiseEachThreadsWaitBySyncPointAddingUpToItsTotal) {
+  wcbsmpm::CostBenchmarkOptions o;
+  o.case_2d = case_2d;
+  o.case_3d = std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300_3d.toml";
+  o.dims = {2};
+  o.orders = {2};
+  o.cells_m = {0.04};
+  o.threads = {1, 2, 3};
+  o.window_steps = 7;
+  const CaseConfig config = wcbsmpm::load_case(case_2d, {"domain.cell=0.04"});
+  o.end_time_s = 66 * *config.time_step_s;
+  const auto rows = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(rows.size(), 3u);
+  using wcbsmpm::SyncPoint;
+  for (const auto& r : rows) {
+    SCOPED_TRACE(r.threads);
+    ASSERT_EQ(r.wait_fraction_at.size(), static_cast<std::size_t>(r.threads));
+    if (r.threads < 2) continue;
+    double largest = 0.0, sum = 0.0;
+    for (const auto& at : r.wait_fraction_at) {
+      double thread_total = 0.0;
+      for (const double f : at) {
+        EXPECT_GE(f, 0.0);
+        thread_total += f;
+      }
+      for (const SyncPoint barrier : {SyncPoint::binning, SyncPoint::ordering, SyncPoint::p2g_barrier,
+                                      SyncPoint::grid_update_barrier, SyncPoint::g2p_remap_barrier,
+                                      SyncPoint::remapped_velocity_barrier})
+        EXPECT_GT(at[static_cast<std::size_t>(barrier)], 0.0) << wcbsmpm::sync_point_names[static_cast<std::size_t>(barrier)];
+      largest = std::max(largest, thread_total);
+      sum += thread_total;
+    }
+    // Sums of 10 doubles against the same waits summed in another order: equal to rounding.
+    EXPECT_NEAR(largest, r.wait_fraction_max, 1e-12 * r.wait_fraction_max + 1e-15);
+    EXPECT_NEAR(sum / r.threads, r.wait_fraction_mean, 1e-12 * r.wait_fraction_mean + 1e-15);
+  }
+  const std::string csv = wcbsmpm::cost_waits_csv(rows, {"abc", "2 cores", "", ""});
+  const std::string columns = "dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step\n";
+  const auto data = csv.find(columns);
+  ASSERT_NE(data, std::string::npos) << csv;
+  std::istringstream lines(csv.substr(data + columns.size()));
+  std::vector<std::string> data_rows;
+  for (std::string line; std::getline(lines, line);) data_rows.push_back(line);
+  ASSERT_EQ(data_rows.size(), (2u + 3u) * wcbsmpm::n_sync_points) << csv;  // the 2- and 3-thread rows' threads
+  for (std::size_t k = 0; k < wcbsmpm::n_sync_points; ++k)  // the 2-thread row's thread 0, in step order
+    EXPECT_EQ(data_rows[k].rfind(std::string("2,2,0.04,2,0,") + wcbsmpm::sync_point_names[k] + ",", 0), 0u)
+        << data_rows[k];
+  EXPECT_EQ(data_rows.back().rfind("2,2,0.04,3,2,region_end,", 0), 0u) << data_rows.back();
+  EXPECT_EQ(csv.find("\n2,2,0.04,1,"), std::string::npos) << csv;
+}
+
 /// A configuration whose run fails keeps its row, marked, and the study goes on: the dam break at
 /// Δ = 0.04 m with Δt = 2e-3 s, 5 times the CFL limit (forced), fails within its first steps, at
 /// q = 1 and then at q = 2: the study must return the rows of both, each stopped before its end. A

@@ -1,6 +1,6 @@
 // in_parallel_region(): how the solver enters OpenMP, once per step rather than once per kernel;
-// thread_block(): the contiguous share of a loop that each thread of the region takes; timed_barrier() and
-// ThreadTimes: where the threads of a step spend it.
+// thread_block(): the contiguous share of a loop that each thread of the region takes; seconds_now(): the clock of
+// the threads' times (thread_times.hpp).
 #pragma once
 
 #include <chrono>
@@ -78,37 +78,6 @@ inline IndexBlock thread_block(std::size_t n, int thread = thread_index(), int t
 /// reads per thread per step; their cost is in docs/performance_threads.md.
 inline double seconds_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// Where one thread of the step's region spent its time (s). `waiting`:
-/// at the barriers and strip flags of the schedule and for the region's
-/// start and end; `grid`: in the two grid updates, which end in barriers
-/// of transfer.hpp, so their waits are counted here and not in `waiting`;
-/// `slab_busy` and `block_busy`: working in the particle loops of its slab
-/// (the scatters, flag waits excluded) and of its block (weights and
-/// binning, stress), what the balance of StripSchedule reads.
-struct ThreadTimes {
-  double waiting = 0.0;
-  double grid = 0.0;
-  double slab_busy = 0.0;
-  double block_busy = 0.0;
-  ThreadTimes& operator+=(const ThreadTimes& o) {
-    waiting += o.waiting;
-    grid += o.grid;
-    slab_busy += o.slab_busy;
-    block_busy += o.block_busy;
-    return *this;
-  }
-};
-
-/// A barrier of the calling region whose wait is added to `waiting`;
-/// returns the time the thread left it.
-inline double timed_barrier(double& waiting) {
-  const double arrived = seconds_now();
-#pragma omp barrier
-  const double left = seconds_now();
-  waiting += left - arrived;
-  return left;
 }
 
 }  // namespace wcbsmpm

@@ -3,6 +3,8 @@
 
 #include "wcbsmpm/grid.hpp"
 #include "wcbsmpm/parallel_region.hpp"
+#include "wcbsmpm/team_barrier.hpp"
+#include "wcbsmpm/thread_times.hpp"
 #include "wcbsmpm/weights.hpp"
 
 #include <algorithm>
@@ -89,6 +91,9 @@ class ThreadBalance {
 /// its contributions strip by strip in the same order. Slabs, not strips
 /// handed out dynamically, for the cache reason above; a slab boundary moves
 /// by whole strips, so the scatters balance to within a strip's particles.
+/// The grid loops (the clear, the two grid updates) split the columns of
+/// the DOFs the stencils cover by a balance of their own, on their own times
+/// (columns_of_thread).
 /// Timing: each thread adds up where its step went (ThreadTimes): the waits
 /// at the schedule's barriers and flags, its busy time in the particle
 /// loops, the grid updates. Read, it changes nothing in the results.
@@ -100,7 +105,8 @@ class StripSchedule {
         width_(std::max(order + 1, 8)),
         n_strips_((grid.n_cells(axis) + width_ - 1) / width_),
         offsets_(static_cast<std::size_t>(n_strips_) + 1),
-        done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))) {
+        done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))),
+        barrier_(std::make_unique<TeamBarrier>()) {
     for (std::size_t a = 0; a < Dim; ++a) box_[a] = previous_box_[a] = grid.all_dofs().range[a];  // unknown yet: all
     for (int c = 0; c < grid.n_cells(axis); ++c) strip_of_first_.push_back(std::min(c / width_, n_strips_ - 1));
   }
@@ -156,7 +162,8 @@ class StripSchedule {
     calls_[static_cast<std::size_t>(t) * calls_stride] = 0;
     Account& account = accounts_[static_cast<std::size_t>(t)];
     account.step.block_busy += seconds_now() - account.last_sync;
-    timed_barrier(account.step.waiting);
+    account.grid_updates = 0;
+    team_barrier(account, SyncPoint::binning);
     // Strip s, thread t starts after all of strips < s and thread < t's part of s.
     std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * row_stride()];
     std::size_t start = 0;
@@ -175,7 +182,7 @@ class StripSchedule {
       ordered_ = true;
       ++n_builds_;
     }
-    account.last_sync = timed_barrier(account.step.waiting);
+    account.last_sync = team_barrier(account, SyncPoint::ordering);
   }
 
   /// f(p) for every particle, for a scatter; a barrier at the end. Each
@@ -222,9 +229,10 @@ class StripSchedule {
       if (first % 2 == 1) odd_at_edge(first);
       if (!one_strip && (last - 1) % 2 == 1) odd_at_edge(last - 1);
     }
+    const bool first_scatter = calls_[static_cast<std::size_t>(t) * calls_stride] == 1;  // since the build: P2G
     account.step.slab_busy += seconds_now() - started - flag_wait;
-    account.step.waiting += flag_wait;
-    account.last_sync = timed_barrier(account.step.waiting);
+    account.step.wait(first_scatter ? SyncPoint::p2g_flags : SyncPoint::g2p_remap_flags, flag_wait);
+    account.last_sync = team_barrier(account, first_scatter ? SyncPoint::p2g_barrier : SyncPoint::g2p_remap_barrier);
   }
 
   /// f(batch, count) for every particle, B at a time: each thread the
@@ -263,21 +271,21 @@ class StripSchedule {
   void enter_region() const {
     Account& account = accounts_[static_cast<std::size_t>(thread_index())];
     account.last_sync = seconds_now();
-    account.step.waiting += account.last_sync - region_start_;
+    account.step.wait(SyncPoint::region_start, account.last_sync - region_start_);
   }
   /// The barrier that ends a grid update (update_grid, remapped_velocity_on_grid),
   /// each thread: the time since its last sync point went to the update, the
   /// barrier's wait to waiting. A plain barrier for a schedule not prepared
   /// for this team (a kernel called on its own).
   void end_grid_update() const {
-    const auto t = static_cast<std::size_t>(thread_index());
-    if (t >= accounts_.size()) {
+    if (accounts_.size() < static_cast<std::size_t>(team_size())) {  // the whole team takes the same barrier
 #pragma omp barrier
       return;
     }
-    Account& account = accounts_[t];
+    Account& account = accounts_[static_cast<std::size_t>(thread_index())];
     account.step.grid += seconds_now() - account.last_sync;
-    account.last_sync = timed_barrier(account.step.waiting);
+    account.last_sync = team_barrier(account, account.grid_updates++ == 0 ? SyncPoint::grid_update_barrier
+                                                                           : SyncPoint::remapped_velocity_barrier);
   }
   /// Last thing in the region, each thread.
   void leave_region() const { accounts_[static_cast<std::size_t>(thread_index())].finished = seconds_now(); }
@@ -287,7 +295,7 @@ class StripSchedule {
   void end_region(int threads) {
     const double joined = seconds_now();
     const auto T = static_cast<std::size_t>(threads);
-    for (std::size_t t = 0; t < T; ++t) accounts_[t].step.waiting += joined - accounts_[t].finished;
+    for (std::size_t t = 0; t < T; ++t) accounts_[t].step.wait(SyncPoint::region_end, joined - accounts_[t].finished);
     if (threads > 1 && !fixed_shares_) balance(threads);
     for (std::size_t t = 0; t < T; ++t) {
       accounts_[t].total += accounts_[t].step;
@@ -312,6 +320,8 @@ class StripSchedule {
     block_start_.clear();
     slab_balance_.clear();
     block_balance_.clear();
+    column_start_.clear();
+    grid_balance_.clear();
     if (shares.empty()) return;
     starts_from_shares(shares, slab_start_);
     block_start_ = slab_start_;
@@ -330,38 +340,40 @@ class StripSchedule {
 
   /// The calling thread's share of the grid loops of a step (the DOF
   /// updates after the build): the DOFs that the stencils of this build or
-  /// of the last one cover, in its dof_columns(). Outside that box every DOF
-  /// field is 0 and stays 0: nothing scattered there since the last clear,
-  /// and the updates zeroed it when it emptied.
+  /// of the last one cover, its columns_of_thread() of them. Outside that box
+  /// every DOF field is 0 and stays 0: nothing scattered there since the last
+  /// clear, and the updates zeroed it when it emptied.
   template <int Dim>
-  DofBox<Dim> grid_box(const Grid<Dim>& grid) const {
-    return DofBox<Dim>::hull(box<Dim>(box_), box<Dim>(previous_box_)).with_columns(dof_columns(grid));
+  DofBox<Dim> grid_box(const Grid<Dim>&) const {
+    return columns_of_thread(DofBox<Dim>::hull(box<Dim>(box_), box<Dim>(previous_box_)));
   }
 
   /// The calling thread's share of the clear before the next build: the
-  /// DOFs the stencils of the last build cover (all the scatters wrote), in
-  /// its dof_columns(). All of the grid before the first build.
+  /// DOFs the stencils of the last build cover (all the scatters wrote), its
+  /// columns_of_thread() of them. All of the grid before the first build.
   template <int Dim>
-  DofBox<Dim> clear_box(const Grid<Dim>& grid) const {
-    return box<Dim>(box_).with_columns(dof_columns(grid));
+  DofBox<Dim> clear_box(const Grid<Dim>&) const {
+    return columns_of_thread(box<Dim>(box_));
   }
 
-  /// The x-indices of the DOFs that the calling thread takes in the grid
-  /// loops (Grid::for_each_dof): those from the first cell of its slab to the
-  /// first cell of the next slab (the last thread: to the last DOF). Its
-  /// scatters wrote all of them but the edge columns shared with the
-  /// previous slab, so the grid loops find them in its own cache. (Split by
-  /// DOF index instead, one thread got the rows of all the water, written by
-  /// both.) A thread_block of the columns when not built by this team.
+  /// The calling thread's columns (x-indices) of a box of DOFs: consecutive
+  /// blocks in thread order, whose shares follow the grid time per column
+  /// that each thread measured in the last steps (ThreadBalance on
+  /// ThreadTimes::grid), equal shares before this team has stepped or with
+  /// fix_shares(). Every column of a box holds the same DOFs, so a share of
+  /// the columns is that share of the DOFs. Any split gives the same doubles:
+  /// a DOF's update reads and writes that DOF alone. (The columns were those
+  /// under each thread's slab, whose DOFs its scatters had written: measured
+  /// in 3D at Δ = 0.01 m, thread 0 then waited 2–3 % of the step at each of
+  /// the grid updates' barriers and at the build's first, after the clear:
+  /// the slabs split the particles, not the box, and the box is as tall over
+  /// the shallow water as over the deep.)
   template <int Dim>
-  IndexBlock dof_columns(const Grid<Dim>& grid) const {
+  DofBox<Dim> columns_of_thread(const DofBox<Dim>& whole) const {
     const int T = team_size(), t = thread_index();
-    const auto n_x = static_cast<std::size_t>(grid.n_dofs(axis));
-    if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) return thread_block(n_x, t, T);
-    const auto first_column = [&](int slab) {
-      return std::min(n_x, static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(slab)]) * static_cast<std::size_t>(width_));
-    };
-    return {t == 0 ? 0 : first_column(t), t + 1 == T ? n_x : first_column(t + 1)};
+    const IndexBlock x = whole.range[axis];
+    const std::size_t n = x.end > x.begin ? x.end - x.begin : 0;
+    return whole.with_columns({x.begin + column_edge(n, t, T), x.begin + column_edge(n, t + 1, T)});
   }
 
   /// The k-th particle in strip order (k itself when not ordered).
@@ -422,6 +434,21 @@ class StripSchedule {
       if (spins > 1000) std::this_thread::yield();  // more threads than cores: let the one we wait for run
   }
 
+  // Where thread t's columns of a box of n columns start (t = T: n).
+  std::size_t column_edge(std::size_t n, int t, int T) const {
+    if (t >= T) return n;
+    if (column_start_.size() != static_cast<std::size_t>(T) + 1) return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(T);
+    return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * column_start_[static_cast<std::size_t>(t)]));
+  }
+
+  // The x-range of the grid loops' box (grid_box's before the split): the hull of this build's and the last one's.
+  IndexBlock grid_columns() const {
+    const IndexBlock a = box_[axis], b = previous_box_[axis];
+    if (a.begin >= a.end) return b;
+    if (b.begin >= b.end) return a;
+    return {std::min(a.begin, b.begin), std::max(a.end, b.end)};
+  }
+
   // Where block t of a loop of n starts (t = T: n).
   std::size_t block_edge(std::size_t n, int t, int T) const {
     if (t >= T) return n;
@@ -471,9 +498,13 @@ class StripSchedule {
       const IndexBlock b = blocks_set ? IndexBlock{block_edge(n, u, T), block_edge(n, u + 1, T)} : thread_block(n, u, T);
       slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, in_slab);
       block_balance_.record(t, n_threads, accounts_[t].step.block_busy, b.end - b.begin);
+      const IndexBlock x = grid_columns();  // the step's grid updates ran on these, split as column_edge says
+      const std::size_t n_x = x.end > x.begin ? x.end - x.begin : 0;
+      grid_balance_.record(t, n_threads, accounts_[t].step.grid, column_edge(n_x, u + 1, T) - column_edge(n_x, u, T));
     }
     slab_balance_.starts(slab_start_);
     block_balance_.starts(block_start_);
+    grid_balance_.starts(column_start_);
   }
 
   static void starts_from_shares(const std::vector<double>& shares, std::vector<double>& start) {
@@ -494,7 +525,18 @@ class StripSchedule {
     ThreadTimes total;
     double last_sync = 0.0;
     double finished = 0.0;
+    int grid_updates = 0;  // since the last build: the first is steps 3–4, the second the remapped velocity
   };
+
+  // The team's barrier (TeamBarrier), its wait added to the thread's account at `point`; returns when it left.
+  double team_barrier(Account& account, SyncPoint point) const {
+    const double arrived = seconds_now();
+    barrier_->arrive_and_wait(team_size());
+    const double left = seconds_now();
+    account.step.wait(point, left - arrived);
+    return left;
+  }
+
   int order_q_;
   int width_;
   int n_strips_;
@@ -520,7 +562,10 @@ class StripSchedule {
   std::vector<double> block_start_;  // T+1 cumulative shares for the blocks (empty: thread_block)
   ThreadBalance slab_balance_;       // of the scatters, from their busy times
   ThreadBalance block_balance_;      // of the weights, the binning and the stress loop
+  std::vector<double> column_start_; // T+1 cumulative shares of the grid loops' columns (empty: equal)
+  ThreadBalance grid_balance_;       // of the grid updates, from their times
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: mark of the last scatter of the (even) strip
+  std::unique_ptr<TeamBarrier> barrier_;                    // the step's barriers (a pointer: the schedule moves)
 };
 
 }  // namespace wcbsmpm

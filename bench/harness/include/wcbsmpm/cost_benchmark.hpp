@@ -3,7 +3,9 @@
 #pragma once
 
 #include "wcbsmpm/case_config.hpp"
+#include "wcbsmpm/thread_times.hpp"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -62,8 +64,11 @@ struct CostRow {
   /// the largest over the threads and their mean (0 on 1 thread).
   double wait_fraction_max = 0.0;
   double wait_fraction_mean = 0.0;
-  /// The two grid updates' share of the steps (mean over the threads): they end in barriers whose waits
-  /// are not in the wait fractions (ThreadTimes::grid), so at most this much waiting is missing there.
+  /// Each thread's waits per sync point (ThreadTimes::waiting_at) over the steps' wall time:
+  /// [thread][SyncPoint]; a thread's entries add up to its share of wait_fraction_max and _mean.
+  std::vector<std::array<double, n_sync_points>> wait_fraction_at;
+  /// The two grid updates' share of the steps (mean over the threads), up to their closing barriers
+  /// (ThreadTimes::grid): the waits at those barriers are in the wait fractions.
   double grid_update_fraction = 0.0;
   /// Empty when every step ran. Otherwise the stepper's failure ("particle left the box", ...): the
   /// run stopped at the step that failed, and the timings are those of the windows before it.
@@ -115,6 +120,12 @@ std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
 /// state_checksum,wait_fraction_max,wait_fraction_mean,grid_update_fraction,status ("ok" or "failed"),
 /// failed_at_s,failure (both empty when ok).
 std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
+
+/// bench_waits.csv: the same '#' header block, then dim,order,cell,threads,thread,sync_point,wait_fraction,
+/// us_per_step: each configuration's waits per thread and sync point (CostRow::wait_fraction_at; sync_point
+/// one of sync_point_names, in the order a step passes them), as a fraction of the steps' wall time and in µs a
+/// step. Rows for configurations of more than one thread only (a lone thread waits for nobody).
+std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
 /// over the 1-thread row of the same configuration (ratio of the medians) and whether the results match.
