@@ -161,11 +161,9 @@ TEST(BenchTable, ShowsTheSpeedUpOverOneThreadOnlyWithSeveralThreadCounts) {
   EXPECT_NE(table.find("DIFFERENT"), std::string::npos) << table;
 }
 
-/// Table 1 times the thread counts of a configuration in turn, window by window, each on its own
-/// state. Run for 60 steps in windows of 7 (9 windows, the last short): every count must have taken
-/// every step, and the states must end bit for bit equal, and equal to the state of a 1-thread run
-/// alone. A window that stepped one state twice, or skipped one, fails it.
-TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameSteps) {
+/// The 2D q = 2 dam break at Δ = 0.04 m on 1, 2 and 3 threads for 66 steps (a warm-up of 6, then 60 timed) in
+/// windows of 7 (9 windows, the last short).
+wcbsmpm::CostBenchmarkOptions short_study_on_three_thread_counts() {
   wcbsmpm::CostBenchmarkOptions o;
   o.case_2d = case_2d;
   o.case_3d = std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300_3d.toml";
@@ -174,8 +172,16 @@ TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameStep
   o.cells_m = {0.04};
   o.threads = {1, 2, 3};
   o.window_steps = 7;
-  const CaseConfig config = wcbsmpm::load_case(case_2d, {"domain.cell=0.04"});
-  o.end_time_s = 66 * *config.time_step_s;  // 66 steps: a warm-up of 6, then 60 timed
+  o.end_time_s = 66 * *wcbsmpm::load_case(case_2d, {"domain.cell=0.04"}).time_step_s;
+  return o;
+}
+
+/// Table 1 times the thread counts of a configuration in turn, window by window, each on its own
+/// state. Run for 60 steps in windows of 7 (9 windows, the last short): every count must have taken
+/// every step, and the states must end bit for bit equal, and equal to the state of a 1-thread run
+/// alone. A window that stepped one state twice, or skipped one, fails it.
+TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameSteps) {
+  wcbsmpm::CostBenchmarkOptions o = short_study_on_three_thread_counts();
   const auto rows = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
   ASSERT_EQ(rows.size(), 3u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -197,16 +203,7 @@ TEST(BenchTable1, ThreadCountsTimedInTurnEachStepTheirOwnStateThroughTheSameStep
 /// and the file has one row per thread and sync point of each configuration of more than one thread, in the
 /// order a step passes them.
 TEST(BenchWaits, ItemiseEachThreadsWaitBySyncPointAddingUpToItsTotal) {
-  wcbsmpm::CostBenchmarkOptions o;
-  o.case_2d = case_2d;
-  o.case_3d = std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300_3d.toml";
-  o.dims = {2};
-  o.orders = {2};
-  o.cells_m = {0.04};
-  o.threads = {1, 2, 3};
-  o.window_steps = 7;
-  const CaseConfig config = wcbsmpm::load_case(case_2d, {"domain.cell=0.04"});
-  o.end_time_s = 66 * *config.time_step_s;
+  const wcbsmpm::CostBenchmarkOptions o = short_study_on_three_thread_counts();
   const auto rows = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
   ASSERT_EQ(rows.size(), 3u);
   using wcbsmpm::SyncPoint;

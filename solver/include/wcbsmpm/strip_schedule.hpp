@@ -413,6 +413,7 @@ class StripSchedule {
       box_[a] = all.low[a] > all.high[a] ? IndexBlock{0, 0}
                                          : IndexBlock{static_cast<std::size_t>(all.low[a]),
                                                       static_cast<std::size_t>(all.high[a] + order_q_ + 1)};
+    grid_columns_ = DofBox<Dim>::hull(box<Dim>(box_), box<Dim>(previous_box_)).range[axis];
   }
 
   template <int Dim>
@@ -439,14 +440,6 @@ class StripSchedule {
     if (t >= T) return n;
     if (column_start_.size() != static_cast<std::size_t>(T) + 1) return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(T);
     return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * column_start_[static_cast<std::size_t>(t)]));
-  }
-
-  // The x-range of the grid loops' box (grid_box's before the split): the hull of this build's and the last one's.
-  IndexBlock grid_columns() const {
-    const IndexBlock a = box_[axis], b = previous_box_[axis];
-    if (a.begin >= a.end) return b;
-    if (b.begin >= b.end) return a;
-    return {std::min(a.begin, b.begin), std::max(a.end, b.end)};
   }
 
   // Where block t of a loop of n starts (t = T: n).
@@ -498,7 +491,7 @@ class StripSchedule {
       const IndexBlock b = blocks_set ? IndexBlock{block_edge(n, u, T), block_edge(n, u + 1, T)} : thread_block(n, u, T);
       slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, in_slab);
       block_balance_.record(t, n_threads, accounts_[t].step.block_busy, b.end - b.begin);
-      const IndexBlock x = grid_columns();  // the step's grid updates ran on these, split as column_edge says
+      const IndexBlock x = grid_columns_;  // the step's grid updates ran on these, split as column_edge says
       const std::size_t n_x = x.end > x.begin ? x.end - x.begin : 0;
       grid_balance_.record(t, n_threads, accounts_[t].step.grid, column_edge(n_x, u + 1, T) - column_edge(n_x, u, T));
     }
@@ -554,6 +547,7 @@ class StripSchedule {
   std::vector<StencilBounds> stencil_bounds_;  // [thread]
   std::array<IndexBlock, 3> box_{};            // DOFs the stencils of the last build cover, per axis
   std::array<IndexBlock, 3> previous_box_{};   // those of the build before
+  IndexBlock grid_columns_{};                  // the x-range of grid_box's hull of the two, before the split
   mutable std::vector<std::uint64_t> calls_;                // [thread · calls_stride]: scatters since the last build
   mutable std::vector<Account> accounts_;                   // [thread]
   double region_start_ = 0.0;
