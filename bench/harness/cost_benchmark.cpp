@@ -178,7 +178,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
     row.state_checksum = state_checksum(steppers[i]->particles());
     if (const double step_s = steppers[i]->step_seconds(); step_s > 0.0) {
-      double wait_sum = 0.0, grid_sum = 0.0;
+      double wait_sum = 0.0, grid_sum = 0.0, slab_particles = 0.0, block_particles = 0.0;
       for (int t = 0; t < threads[i]; ++t) {
         const ThreadTimes times = steppers[i]->thread_times(t);
         auto& at = row.wait_fraction_at.emplace_back();
@@ -186,6 +186,19 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
         row.wait_fraction_max = std::max(row.wait_fraction_max, times.waiting / step_s);
         wait_sum += times.waiting / step_s;
         grid_sum += times.grid / step_s;
+        const auto per_particle_ns = [](double busy, double particles) {
+          return particles > 0.0 ? 1e9 * busy / particles : 0.0;
+        };
+        row.thread_loads.push_back({times.slab_particles, times.block_particles, times.slab_busy / step_s,
+                                    times.block_busy / step_s, times.grid / step_s, times.waiting / step_s,
+                                    per_particle_ns(times.slab_busy, times.slab_particles),
+                                    per_particle_ns(times.block_busy, times.block_particles)});
+        slab_particles += times.slab_particles;
+        block_particles += times.block_particles;
+      }
+      for (auto& load : row.thread_loads) {  // the particle counts become shares
+        load.slab_share = slab_particles > 0.0 ? load.slab_share / slab_particles : 0.0;
+        load.block_share = block_particles > 0.0 ? load.block_share / block_particles : 0.0;
       }
       row.wait_fraction_mean = wait_sum / threads[i];
       row.grid_update_fraction = grid_sum / threads[i];
@@ -357,6 +370,32 @@ std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditio
         text += fmt::format("{},{},{},{},{},{},{:.5f},{:.4g}\n", r.dim, r.order, r.cell_m, r.threads, t,
                             sync_point_names[k], r.wait_fraction_at[t][k],
                             1e3 * r.wait_fraction_at[t][k] * r.ms_per_step_mean);
+  }
+  return text;
+}
+
+std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions) {
+  std::string text =
+      "# wcbsmpm bench: each thread's share of the particle loops and where its step went (the rows of bench.csv "
+      "with more than one thread)\n" +
+      conditions_header(conditions) +
+      "# slab_share, block_share: the particles of its slab (the two scatters) and of its block (weights, binning, "
+      "stress), summed over the timed steps, over all threads'\n"
+      "# *_fraction: its busy time in the scatters and in the per-particle loops, its time in the grid updates and "
+      "its waits, over the steps' wall time (the rest: the clock reads and the step's serial part)\n"
+      "# *_ns_per_particle: its busy time per particle of its slab or block, per step; equal values with unequal "
+      "shares mean a split that could not follow the balance (a slab boundary moves by whole strips)\n"
+      "dim,order,cell,threads,thread,slab_share,block_share,slab_busy_fraction,block_busy_fraction,grid_fraction,"
+      "wait_fraction,slab_ns_per_particle,block_ns_per_particle\n";
+  for (const auto& r : rows) {
+    if (r.threads < 2) continue;
+    for (std::size_t t = 0; t < r.thread_loads.size(); ++t) {
+      const auto& l = r.thread_loads[t];
+      text += fmt::format("{},{},{},{},{},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4g},{:.4g}\n", r.dim, r.order,
+                          r.cell_m, r.threads, t, l.slab_share, l.block_share, l.slab_busy_fraction,
+                          l.block_busy_fraction, l.grid_fraction, l.wait_fraction, l.slab_ns_per_particle,
+                          l.block_ns_per_particle);
+    }
   }
   return text;
 }

@@ -12,6 +12,8 @@
 
 #include <csignal>
 #include <type_traits>
+#include <utility>
+#include <vector>
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
@@ -108,9 +110,15 @@ int main(int argc, char** argv) {
       "  writes DIR/bench_waits.csv: for each row of more than one thread, each thread's wait at each\n"
       "  sync point of the step (region_start, binning, ordering, p2g_flags, p2g_barrier,\n"
       "  grid_update_barrier, g2p_remap_flags, g2p_remap_barrier, remapped_velocity_barrier,\n"
-      "  region_end): dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step. Prints\n"
-      "  the table; with several --threads also each row's speed-up over the 1-thread row (ratio of\n"
-      "  the medians) and whether its result is bit-identical to it.\n"
+      "  region_end): dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step; and\n"
+      "  DIR/bench_threads.csv: for the same rows, each thread's share of the particle loops and where\n"
+      "  its step went: dim,order,cell,threads,thread,slab_share,block_share (its particles in the\n"
+      "  scatters' slab and in the per-particle loops' block, over all threads'),slab_busy_fraction,\n"
+      "  block_busy_fraction,grid_fraction,wait_fraction (over the steps' wall time),\n"
+      "  slab_ns_per_particle,block_ns_per_particle (busy time per particle and step: equal values\n"
+      "  with unequal shares mean a split the balance could not make finer). Prints the table; with\n"
+      "  several --threads also each row's speed-up over the 1-thread row (ratio of the medians) and\n"
+      "  whether its result is bit-identical to it.\n"
       "* Scaling (--scaling): the 2D case at cell 0.02 m with the box, the water block and the gate x\n"
       "  scaled by k = sqrt(N / 1800) (1800: the particles of the unscaled case; cell, particles per cell\n"
       "  and dt kept, gauges dropped), for each N of --scaling-particles, each order and each thread\n"
@@ -127,7 +135,7 @@ int main(int argc, char** argv) {
       "The cases are the shipped dam breaks, read from verification/cases under the working directory\n"
       "when it has one, else from the source tree the binary was built from (--cases to point elsewhere).\n"
       "Example: wcbsmpm bench --out b --dims 2,3 --orders 1,2,3 --cells 0.01 --threads 1,2 --end 0.1");
-  bench->add_option("--out", bench_out, "output folder for bench.csv, bench_waits.csv and scaling.csv")->capture_default_str();
+  bench->add_option("--out", bench_out, "output folder for bench.csv, bench_waits.csv, bench_threads.csv and scaling.csv")->capture_default_str();
   bench->add_option("--end", bench_options.end_time_s, "Table 1: simulated time per configuration (s)")
       ->capture_default_str();
   bench->add_option("--dims", bench_options.dims, "Table 1: dimensions")
@@ -202,25 +210,28 @@ int main(int argc, char** argv) {
         bench_options.case_3d = wcbsmpm::bench_case_path(wcbsmpm::bench_case_3d_name, bench_cases_dir);
       const auto log_info = [](const std::string& m) { wcbsmpm::log::info(m); };
       const std::filesystem::path out(bench_out);
-      // One study: its rows, timed between two load readings, written to DIR/csv_name (and, with a second
-      // pair, to DIR/more_name) and printed.
-      const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text, const char* more_name,
-                                 auto more_csv) {
+      // One study: its rows, timed between two load readings, written to DIR/csv_name and to the files of
+      // `more` (name, its CSV), and printed.
+      using CostFile = std::pair<const char*, decltype(&wcbsmpm::cost_waits_csv)>;
+      const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text,
+                                 const std::vector<CostFile>& more) {
         wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
                                             wcbsmpm::load_average(), ""};
         const auto rows = study(bench_options, log_info);
         conditions.load_after = wcbsmpm::load_average();
         std::filesystem::create_directories(out);
         wcbsmpm::write_file_atomically(out / csv_name, csv(rows, conditions));
-        if constexpr (!std::is_null_pointer_v<decltype(more_csv)>)
-          wcbsmpm::write_file_atomically(out / more_name, more_csv(rows, conditions));
+        if constexpr (std::is_same_v<std::decay_t<decltype(rows)>, std::vector<wcbsmpm::CostRow>>)
+          for (const auto& [name, more_csv] : more) wcbsmpm::write_file_atomically(out / name, more_csv(rows, conditions));
         std::fputs(text(rows).c_str(), stdout);
         return rows;
       };
       int failed = 0;
       if (!bench_scaling || bench_table1)
         for (const auto& r : run_study("bench.csv", wcbsmpm::run_cost_benchmark, wcbsmpm::cost_table_csv,
-                                       wcbsmpm::cost_table_text, "bench_waits.csv", wcbsmpm::cost_waits_csv))
+                                       wcbsmpm::cost_table_text,
+                                       {{"bench_waits.csv", wcbsmpm::cost_waits_csv},
+                                        {"bench_threads.csv", wcbsmpm::cost_threads_csv}}))
           if (!r.failure.empty()) {
             ++failed;
             std::fprintf(stderr, "error: bench: %dD q = %d Δ = %g m on %d thread(s) failed at t = %g s: %s\n", r.dim,
@@ -228,7 +239,7 @@ int main(int argc, char** argv) {
           }
       if (bench_scaling)
         run_study("scaling.csv", wcbsmpm::run_scaling_benchmark, wcbsmpm::scaling_table_csv, wcbsmpm::scaling_table_text,
-                  nullptr, nullptr);
+                  {});
       // The other rows are written and printed; a failed configuration still fails the command.
       return failed > 0 ? exit_run_failed : 0;
     } catch (const wcbsmpm::CaseError& e) {

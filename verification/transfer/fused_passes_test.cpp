@@ -182,6 +182,46 @@ TEST(SkewedSplit, EqualsOneThreadBitForBitIn3D) {
   }
 }
 
+// What the bench's thread loads read (ThreadTimes::slab_particles, block_particles): each thread's particles in
+// its slab and in its block, summed over the steps. 2D q = 2 at Δ = 0.01 m, 20 steps, on 1 thread and on 2 with
+// the split fixed at 30/70: every particle is in exactly one slab and one block at every step (a particle counted
+// twice, or a step missed, breaks the sums), the blocks split at the particle the share asks for, the slabs within
+// a strip of it (an eighth of the particles), and the times the bench divides by them are there. The intervals a
+// thread times are disjoint, so its busy, grid and waiting times add up to no more than the steps' wall time.
+TEST(ThreadTimes, CountEachThreadsParticlesInItsSlabAndBlockAsTheSplitGivesThem) {
+  const CaseConfig config = dam_break<2>(2, "0.01");
+  const auto fluid = make_fluid(config);
+  const Grid<2> grid = make_grid<2>(config);
+  const Particles<2> particles = make_particles<2>(config, grid, fluid.eos);
+  const double n = static_cast<double>(particles.n_particles());
+  constexpr int n_steps = 20;
+  const int threads_before = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    Stepper<2, 2> stepper(grid, particles, fluid, make_vector<2>(config.gravity_m_per_s2), make_gate(config),
+                          config.relative_mass_threshold);
+    if (threads == 2) stepper.fix_thread_shares({0.3, 0.7});
+    omp_set_num_threads(threads);
+    for (int k = 0; k < n_steps; ++k) stepper.step(*config.time_step_s);
+    omp_set_num_threads(threads_before);
+    double slab_sum = 0.0, block_sum = 0.0;
+    for (int t = 0; t < threads; ++t) {
+      const ThreadTimes times = stepper.thread_times(t);
+      slab_sum += times.slab_particles;
+      block_sum += times.block_particles;
+      EXPECT_GT(times.slab_busy, 0.0);
+      EXPECT_GT(times.block_busy, 0.0);
+      EXPECT_LE(times.slab_busy + times.block_busy + times.grid + times.waiting, stepper.step_seconds());
+    }
+    EXPECT_EQ(slab_sum, n * n_steps);
+    EXPECT_EQ(block_sum, n * n_steps);
+    if (threads == 2) {
+      const ThreadTimes first = stepper.thread_times(0);
+      EXPECT_NEAR(first.block_particles / n_steps, 0.3 * n, 1.0);
+      EXPECT_NEAR(first.slab_particles / n_steps, 0.3 * n, n / 8);
+    }
+  }
+}
 
 // The balance's estimate (ThreadBalance), on given times: shares ∝ 1 / time per particle, a step's time
 // moves the estimate by a tenth of at most ×1.5, a thread without particles keeps its estimate, and a thread

@@ -244,6 +244,50 @@ TEST(BenchWaits, ItemiseEachThreadsWaitBySyncPointAddingUpToItsTotal) {
   EXPECT_EQ(csv.find("\n2,2,0.04,1,"), std::string::npos) << csv;
 }
 
+/// bench_threads.csv: each thread's share of the particle loops and where its step went. On 2 and 3 threads the
+/// shares of a configuration add up to 1 (every particle in one slab and one block), a thread's busy, grid and
+/// waiting fractions to no more than 1 (disjoint intervals of the step), its waits to its row of bench_waits.csv,
+/// its busy time per particle is positive where it had particles, and the file has one row per thread of each
+/// configuration of more than one thread.
+TEST(BenchThreads, ShareTheParticlesAmongTheThreadsAndAccountForTheirTime) {
+  const auto rows = wcbsmpm::run_cost_benchmark(short_study_on_three_thread_counts(), [](const std::string&) {});
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) {
+    SCOPED_TRACE(r.threads);
+    ASSERT_EQ(r.thread_loads.size(), static_cast<std::size_t>(r.threads));
+    double slab = 0.0, block = 0.0;
+    for (std::size_t t = 0; t < r.thread_loads.size(); ++t) {
+      const auto& l = r.thread_loads[t];
+      slab += l.slab_share;
+      block += l.block_share;
+      EXPECT_LE(l.slab_busy_fraction + l.block_busy_fraction + l.grid_fraction + l.wait_fraction, 1.0);
+      double waits = 0.0;
+      for (const double f : r.wait_fraction_at[t]) waits += f;
+      EXPECT_NEAR(l.wait_fraction, waits, 1e-12 * waits + 1e-15);  // the same waits, summed in another order
+      if (l.slab_share > 0.0) {
+        EXPECT_GT(l.slab_ns_per_particle, 0.0);
+      }
+      if (l.block_share > 0.0) {
+        EXPECT_GT(l.block_ns_per_particle, 0.0);
+      }
+    }
+    EXPECT_NEAR(slab, 1.0, 1e-12);  // shares of exact particle counts: 1 to rounding
+    EXPECT_NEAR(block, 1.0, 1e-12);
+  }
+  const std::string csv = wcbsmpm::cost_threads_csv(rows, {"abc", "2 cores", "", ""});
+  const std::string columns =
+      "dim,order,cell,threads,thread,slab_share,block_share,slab_busy_fraction,block_busy_fraction,grid_fraction,"
+      "wait_fraction,slab_ns_per_particle,block_ns_per_particle\n";
+  const auto data = csv.find(columns);
+  ASSERT_NE(data, std::string::npos) << csv;
+  std::istringstream lines(csv.substr(data + columns.size()));
+  std::vector<std::string> data_rows;
+  for (std::string line; std::getline(lines, line);) data_rows.push_back(line);
+  ASSERT_EQ(data_rows.size(), 2u + 3u) << csv;  // the 2- and 3-thread rows' threads
+  EXPECT_EQ(data_rows.front().rfind("2,2,0.04,2,0,", 0), 0u) << data_rows.front();
+  EXPECT_EQ(data_rows.back().rfind("2,2,0.04,3,2,", 0), 0u) << data_rows.back();
+}
+
 /// A configuration whose run fails keeps its row, marked, and the study goes on: the dam break at
 /// Δ = 0.04 m with Δt = 2e-3 s, 5 times the CFL limit (forced), fails within its first steps, at
 /// q = 1 and then at q = 2: the study must return the rows of both, each stopped before its end. A

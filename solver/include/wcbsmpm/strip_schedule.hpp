@@ -295,7 +295,11 @@ class StripSchedule {
   void end_region(int threads) {
     const double joined = seconds_now();
     const auto T = static_cast<std::size_t>(threads);
-    for (std::size_t t = 0; t < T; ++t) accounts_[t].step.wait(SyncPoint::region_end, joined - accounts_[t].finished);
+    for (std::size_t t = 0; t < T; ++t) {
+      accounts_[t].step.wait(SyncPoint::region_end, joined - accounts_[t].finished);
+      accounts_[t].step.slab_particles = static_cast<double>(slab_size(static_cast<int>(t), threads));
+      accounts_[t].step.block_particles = static_cast<double>(block_size(static_cast<int>(t), threads));
+    }
     if (threads > 1 && !fixed_shares_) balance(threads);
     for (std::size_t t = 0; t < T; ++t) {
       accounts_[t].total += accounts_[t].step;
@@ -483,14 +487,10 @@ class StripSchedule {
   void balance(int T) {
     const auto n_threads = static_cast<std::size_t>(T);
     if (slab_begin_.size() != n_threads + 1) return;  // not built by this team
-    const std::size_t n = order_.size();
-    const bool blocks_set = block_start_.size() == n_threads + 1;
     for (std::size_t t = 0; t < n_threads; ++t) {
       const auto u = static_cast<int>(t);
-      const std::size_t in_slab = offsets_[static_cast<std::size_t>(slab_begin_[t + 1])] - offsets_[static_cast<std::size_t>(slab_begin_[t])];
-      const IndexBlock b = blocks_set ? IndexBlock{block_edge(n, u, T), block_edge(n, u + 1, T)} : thread_block(n, u, T);
-      slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, in_slab);
-      block_balance_.record(t, n_threads, accounts_[t].step.block_busy, b.end - b.begin);
+      slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, slab_size(u, T));
+      block_balance_.record(t, n_threads, accounts_[t].step.block_busy, block_size(u, T));
       const IndexBlock x = grid_columns_;  // the step's grid updates ran on these, split as column_edge says
       const std::size_t n_x = x.end > x.begin ? x.end - x.begin : 0;
       grid_balance_.record(t, n_threads, accounts_[t].step.grid, column_edge(n_x, u + 1, T) - column_edge(n_x, u, T));
@@ -498,6 +498,20 @@ class StripSchedule {
     slab_balance_.starts(slab_start_);
     block_balance_.starts(block_start_);
     grid_balance_.starts(column_start_);
+  }
+
+  // The particles in slab t of this build (0 when this team did not build it), and in block t of this step.
+  std::size_t slab_size(int t, int T) const {
+    if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) return 0;
+    return offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t) + 1])] -
+           offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t)])];
+  }
+  std::size_t block_size(int t, int T) const {
+    const std::size_t n = order_.size();
+    const IndexBlock b = block_start_.size() == static_cast<std::size_t>(T) + 1
+                             ? IndexBlock{block_edge(n, t, T), block_edge(n, t + 1, T)}
+                             : thread_block(n, t, T);
+    return b.end - b.begin;
   }
 
   static void starts_from_shares(const std::vector<double>& shares, std::vector<double>& start) {

@@ -34,13 +34,17 @@ inline constexpr std::array<const char*, n_sync_points> sync_point_names = {
 /// schedule and for the region's start and end, in all; `waiting_at`: the same per sync point (they add up to
 /// `waiting`); `grid`: in the two grid updates, up to their closing barriers; `slab_busy` and `block_busy`:
 /// working in the particle loops of its slab (the scatters, flag waits excluded) and of its block (weights and
-/// binning, stress), what the balance of StripSchedule reads.
+/// binning, stress), what the balance of StripSchedule reads; `slab_particles` and `block_particles`: the
+/// particles in its slab and in its block, summed over the steps (busy / particles is its time per particle, and
+/// its particles over all threads' its share of the loops).
 struct ThreadTimes {
   double waiting = 0.0;
   std::array<double, n_sync_points> waiting_at{};
   double grid = 0.0;
   double slab_busy = 0.0;
   double block_busy = 0.0;
+  double slab_particles = 0.0;
+  double block_particles = 0.0;
 
   void wait(SyncPoint point, double seconds) {
     waiting += seconds;
@@ -52,6 +56,8 @@ struct ThreadTimes {
     grid += o.grid;
     slab_busy += o.slab_busy;
     block_busy += o.block_busy;
+    slab_particles += o.slab_particles;
+    block_particles += o.block_particles;
     return *this;
   }
 };

@@ -70,6 +70,18 @@ struct CostRow {
   /// The two grid updates' share of the steps (mean over the threads), up to their closing barriers
   /// (ThreadTimes::grid): the waits at those barriers are in the wait fractions.
   double grid_update_fraction = 0.0;
+  /// What each thread's loops took over the timed windows (ThreadTimes), for the balance: [thread].
+  struct ThreadLoad {
+    double slab_share = 0.0;           ///< its slab's particles / all threads' (the scatters' split), over the steps
+    double block_share = 0.0;          ///< likewise its block's (the weights, the binning and the stress loop)
+    double slab_busy_fraction = 0.0;   ///< its busy time in the scatters / the steps' wall time
+    double block_busy_fraction = 0.0;  ///< its busy time in the per-particle loops / the steps' wall time
+    double grid_fraction = 0.0;        ///< its time in the grid updates / the steps' wall time
+    double wait_fraction = 0.0;        ///< its waits / the steps' wall time (its row of wait_fraction_at, summed)
+    double slab_ns_per_particle = 0.0;   ///< its scatter busy time per particle of its slab and step (ns)
+    double block_ns_per_particle = 0.0;  ///< its per-particle loops' busy time per particle of its block and step (ns)
+  };
+  std::vector<ThreadLoad> thread_loads;
   /// Empty when every step ran. Otherwise the stepper's failure ("particle left the box", ...): the
   /// run stopped at the step that failed, and the timings are those of the windows before it.
   std::string failure;
@@ -126,6 +138,13 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
 /// one of sync_point_names, in the order a step passes them), as a fraction of the steps' wall time and in µs a
 /// step. Rows for configurations of more than one thread only (a lone thread waits for nobody).
 std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
+
+/// bench_threads.csv: the same '#' header block, then dim,order,cell,threads,thread,slab_share,block_share,
+/// slab_busy_fraction,block_busy_fraction,grid_fraction,wait_fraction,slab_ns_per_particle,block_ns_per_particle:
+/// each thread's share of the particle loops and where its step went (CostRow::thread_loads), for the
+/// configurations of more than one thread. Equal ns per particle with unequal shares is a split that could not
+/// follow the balance (a slab moves by whole strips); unequal ns per particle, a slower core or costlier particles.
+std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
 /// over the 1-thread row of the same configuration (ratio of the medians) and whether the results match.
