@@ -384,7 +384,7 @@ std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchCondit
       "# *_fraction: its busy time in the scatters and in the per-particle loops, its time in the grid updates and "
       "its waits, over the steps' wall time (the rest: the clock reads and the step's serial part)\n"
       "# *_ns_per_particle: its busy time per particle of its slab or block, per step; equal values with unequal "
-      "shares mean a split that could not follow the balance (a slab boundary moves by whole strips)\n"
+      "shares mean a split that could not follow the balance (a slab boundary moves by whole columns)\n"
       "dim,order,cell,threads,thread,slab_share,block_share,slab_busy_fraction,block_busy_fraction,grid_fraction,"
       "wait_fraction,slab_ns_per_particle,block_ns_per_particle\n";
   for (const auto& r : rows) {

@@ -143,16 +143,20 @@ long differing_from_one_thread(const std::string& cell, int threads, const std::
 }
 
 // Strongly skewed splits, 100 steps: 2D at Δ = 0.01 m (7200 particles; the column fills 7.5 strips of 8 cells,
-// each an eighth of the particles), thread 0 with a fifth of them, with 85 %, with none (an empty slab and
-// block); three threads, the middle one empty. 3D at Δ = 0.02 m (3600 particles, 4 strips), 60 steps.
+// each an eighth of the particles, and 60 columns, each a sixtieth), thread 0 with a fifth of them, with 85 %, with
+// none (an empty slab and block); three threads, the middle one empty; three threads, the middle one with a
+// twentieth (3 columns: its slab inside one strip, whose three parts go in thread order). A slab edge falls on the
+// column edge nearest the share, so each share must come within 0.02 (a column and a bit: the water moves in 100
+// steps) of the one asked for; on strip edges only, the nearest to 0.2 would be 0.13 or 0.27. 3D at Δ = 0.02 m
+// (3600 particles, 4 strips, 30 columns), 60 steps.
 TEST(SkewedSplit, EqualsOneThreadBitForBitIn2D) {
   struct Split {
     int threads;
     std::vector<double> shares;
     double low, high;  // the share of thread 0's slab it must give
   };
-  const Split splits[] = {{2, {0.2, 0.8}, 0.1, 0.3}, {2, {0.85, 0.15}, 0.75, 0.95}, {2, {0.0, 1.0}, 0.0, 0.0},
-                          {3, {0.5, 0.0, 0.5}, 0.4, 0.6}};
+  const Split splits[] = {{2, {0.2, 0.8}, 0.18, 0.22}, {2, {0.85, 0.15}, 0.83, 0.87}, {2, {0.0, 1.0}, 0.0, 0.0},
+                          {3, {0.5, 0.0, 0.5}, 0.48, 0.52}, {3, {0.45, 0.05, 0.5}, 0.43, 0.47}};
   const auto check = [](const Split& split, auto run) {
     SCOPED_TRACE(testing::Message() << split.threads << " threads, thread 0's share " << split.shares[0]);
     double share = -1.0;
@@ -171,6 +175,8 @@ TEST(SkewedSplit, EqualsOneThreadBitForBitIn2D) {
   check(splits[3], q3);
   check(splits[3], q1);
   check(splits[0], q2);
+  check(splits[4], q2);
+  check(splits[4], q3);
 }
 
 TEST(SkewedSplit, EqualsOneThreadBitForBitIn3D) {
@@ -178,7 +184,7 @@ TEST(SkewedSplit, EqualsOneThreadBitForBitIn3D) {
     SCOPED_TRACE(shares[0]);
     double share = -1.0;
     EXPECT_EQ((differing_from_one_thread<3, 2>("0.02", 2, shares, 60, share)), 0);
-    EXPECT_NEAR(share, shares[0], 0.13);
+    EXPECT_NEAR(share, shares[0], 0.04);  // a column of 30 and a bit
   }
 }
 
@@ -186,7 +192,7 @@ TEST(SkewedSplit, EqualsOneThreadBitForBitIn3D) {
 // its slab and in its block, summed over the steps. 2D q = 2 at Δ = 0.01 m, 20 steps, on 1 thread and on 2 with
 // the split fixed at 30/70: every particle is in exactly one slab and one block at every step (a particle counted
 // twice, or a step missed, breaks the sums), the blocks split at the particle the share asks for, the slabs within
-// a strip of it (an eighth of the particles), and the times the bench divides by them are there. The intervals a
+// a column of it (a sixtieth of the particles), and the times the bench divides by them are there. The intervals a
 // thread times are disjoint, so its busy, grid and waiting times add up to no more than the steps' wall time.
 TEST(ThreadTimes, CountEachThreadsParticlesInItsSlabAndBlockAsTheSplitGivesThem) {
   const CaseConfig config = dam_break<2>(2, "0.01");
@@ -218,7 +224,7 @@ TEST(ThreadTimes, CountEachThreadsParticlesInItsSlabAndBlockAsTheSplitGivesThem)
     if (threads == 2) {
       const ThreadTimes first = stepper.thread_times(0);
       EXPECT_NEAR(first.block_particles / n_steps, 0.3 * n, 1.0);
-      EXPECT_NEAR(first.slab_particles / n_steps, 0.3 * n, n / 8);
+      EXPECT_NEAR(first.slab_particles / n_steps, 0.3 * n, n / 50);
     }
   }
 }

@@ -67,30 +67,37 @@ class ThreadBalance {
 /// Groups particles into strips of `width` ≥ q+1 cells along x. A particle in
 /// strip s writes only DOFs of x-index [s·w, s·w + 2q], so strips s and s+2
 /// never share a DOF: a DOF gets contributions from at most one even and one
-/// odd strip. Every DOF receives them in the same order (the even strip's
-/// particles, then the odd strip's, each in ascending particle index)
-/// whatever the thread count, so results are bit-identical for any number of
-/// threads.
+/// odd strip. Within a strip the particles go by the column their stencil
+/// starts in, then by ascending particle index. Every DOF receives its
+/// contributions in the same order (the even strip's particles, then the odd
+/// strip's, each in that order) whatever the thread count, so results are
+/// bit-identical for any number of threads.
 ///
 /// Ownership: each thread of the step's region owns a slab of consecutive
-/// strips holding about 1/T of the particles, and runs every particle loop
-/// of the step on its own slab: the scatters (for_each_particle) and the
-/// per-particle loops (for_each_owned_batch, the same split of the strip
-/// order). A particle's data and its DOFs then stay in one core's cache from
-/// step to step; only the DOFs at a slab edge are shared. (Measured, 2D
+/// columns holding about 1/T of the particles, and runs every particle loop
+/// of the step on its own part of the order: the scatters (for_each_particle)
+/// and the per-particle loops (for_each_owned_batch, the same split of the
+/// strip order). A particle's data and its DOFs then stay in one core's cache
+/// from step to step; only the DOFs at a slab edge are shared. (Measured, 2D
 /// q = 1, Δ = 0.01 m, P2G: strips handed out round-robin or dynamically took
 /// 1.1–1.6 times the 1-thread time on 2 threads, as the DOF rows moved
 /// between the cores each colour.) The width is at least 8 cells: DOFs are
 /// stored x fastest, and strips of q+1 cells put the DOFs of two threads in
 /// every cache line of a grid row.
 ///
+/// A slab edge may fall inside a strip: the strip's parts then go in thread
+/// order (a part waits for the one to its left, a flag), which is the
+/// strip's column order, so its DOFs get their contributions as on one
+/// thread. (Measured, before: slab edges on strip edges left one thread 53 %
+/// of the scatters' particles at Δ = 0.01 m, and the other waited for the
+/// difference, 4–7 % of the step: docs/performance_threads.md.)
+///
 /// Balance: the shares of the particles in the slabs and in the blocks
 /// follow the busy times each thread measured per particle (ThreadBalance),
 /// so that a slower core gets fewer particles; fix_shares() sets them
-/// instead. The results do not depend on the shares: every DOF still gets
-/// its contributions strip by strip in the same order. Slabs, not strips
+/// instead. The results do not depend on the shares. Slabs, not strips
 /// handed out dynamically, for the cache reason above; a slab boundary moves
-/// by whole strips, so the scatters balance to within a strip's particles.
+/// by whole columns, so the scatters balance to within a column's particles.
 /// The grid loops (the clear, the two grid updates) split the columns of
 /// the DOFs the stencils cover by a balance of their own, on their own times
 /// (columns_of_thread).
@@ -104,7 +111,9 @@ class StripSchedule {
       : order_q_(order),
         width_(std::max(order + 1, 8)),
         n_strips_((grid.n_cells(axis) + width_ - 1) / width_),
+        n_columns_(grid.n_cells(axis)),
         offsets_(static_cast<std::size_t>(n_strips_) + 1),
+        column_offsets_(static_cast<std::size_t>(n_columns_) + 1),
         done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))),
         barrier_(std::make_unique<TeamBarrier>()) {
     for (std::size_t a = 0; a < Dim; ++a) box_[a] = previous_box_[a] = grid.all_dofs().range[a];  // unknown yet: all
@@ -116,12 +125,13 @@ class StripSchedule {
   /// the region (resizing there would race); outside one, build() does it.
   void prepare(std::size_t n, int threads) {
     const auto T = static_cast<std::size_t>(threads);
-    strip_of_.resize(n);
+    column_of_.resize(n);
     order_.resize(n);
     if (counts_.size() < T * row_stride()) {
       counts_.resize(T * row_stride());
       cursors_.resize(T * row_stride());
       calls_.resize(T * calls_stride);
+      visits_.resize(T * (static_cast<std::size_t>(n_strips_) + 1));
       stencil_bounds_.resize(T);
     }
     if (accounts_.size() < T) accounts_.resize(T);
@@ -129,30 +139,30 @@ class StripSchedule {
   }
 
   /// Bin the particles by the x-cell of their stencil (a stable counting
-  /// sort, O(n), no allocation once prepared) and split the strips among the
+  /// sort, O(n), no allocation once prepared) and split the columns among the
   /// threads of the calling region. Called by every thread of the region (or
   /// outside one). Each thread bins its block() of the particles (its
   /// thread_block unless balanced), whose weights it may have computed just
   /// before without a barrier; per-thread counts and a prefix sum over
-  /// (strip, thread) put every particle where a serial stable sort would,
+  /// (column, thread) put every particle where a serial stable sort would,
   /// whatever the blocks. Two barriers; the time since the thread's last
   /// sync point (the region's start) counts as busy in its block.
   template <int Dim, int Order>
   void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
-    const std::size_t n = weights.size(), S = static_cast<std::size_t>(n_strips_);
+    const std::size_t n = weights.size(), C = static_cast<std::size_t>(n_columns_);
     const int T = team_size(), t = thread_index();
     if (T == 1) prepare(n, 1);
     assert(order_.size() == n && counts_.size() >= static_cast<std::size_t>(T) * row_stride());
     const IndexBlock mine = block(n);
     std::size_t* count = &counts_[static_cast<std::size_t>(t) * row_stride()];
-    std::fill(count, count + S, std::size_t{0});
+    std::fill(count, count + C, std::size_t{0});
     StencilBounds bounds;  // a local: the stores to strip_of_ may not alias it
     for (std::size_t p = mine.begin; p < mine.end; ++p) {
       const auto& first = weights[p].first;
       assert(first[axis] >= 0 && static_cast<std::size_t>(first[axis]) < strip_of_first_.size());
-      const int s = strip_of_first_[static_cast<std::size_t>(first[axis])];
-      strip_of_[p] = s;
-      ++count[static_cast<std::size_t>(s)];
+      const int c = first[axis];
+      column_of_[p] = c;
+      ++count[static_cast<std::size_t>(c)];
       for (std::size_t a = 0; a < Dim; ++a) {
         bounds.low[a] = std::min(bounds.low[a], first[a]);
         bounds.high[a] = std::max(bounds.high[a], first[a]);
@@ -164,19 +174,20 @@ class StripSchedule {
     account.step.block_busy += seconds_now() - account.last_sync;
     account.grid_updates = 0;
     team_barrier(account, SyncPoint::binning);
-    // Strip s, thread t starts after all of strips < s and thread < t's part of s.
+    // Column c, thread t starts after all of columns < c and thread < t's part of c.
     std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * row_stride()];
     std::size_t start = 0;
-    for (std::size_t s = 0; s < S; ++s) {
-      if (t == 0) offsets_[s] = start;
+    for (std::size_t c = 0; c < C; ++c) {
+      if (t == 0) column_offsets_[c] = start;
       for (int u = 0; u < T; ++u) {
-        if (u == t) cursor[s] = start;
-        start += counts_[static_cast<std::size_t>(u) * row_stride() + s];
+        if (u == t) cursor[c] = start;
+        start += counts_[static_cast<std::size_t>(u) * row_stride() + c];
       }
     }
-    for (std::size_t p = mine.begin; p < mine.end; ++p) order_[cursor[static_cast<std::size_t>(strip_of_[p])]++] = p;
+    for (std::size_t p = mine.begin; p < mine.end; ++p) order_[cursor[static_cast<std::size_t>(column_of_[p])]++] = p;
     if (t == 0) {
-      offsets_[S] = start;
+      column_offsets_[C] = start;
+      for (int s = 0; s <= n_strips_; ++s) offsets_[static_cast<std::size_t>(s)] = column_offsets_[static_cast<std::size_t>(strip_begin(s))];
       split_among(T);
       cover_stencils<Dim>(T);
       ordered_ = true;
@@ -186,12 +197,13 @@ class StripSchedule {
   }
 
   /// f(p) for every particle, for a scatter; a barrier at the end. Each
-  /// thread takes the strips of its slab: first its even strips, those at
-  /// the slab's edges first, then its odd strips, those at the edges last.
-  /// An odd strip at an edge shares DOFs with an even strip of the next slab
-  /// and waits for that one strip (a flag), not for a barrier: measured, one
-  /// barrier per colour had one core waiting for the other 17–23 % of a
-  /// 2-thread step. Timed: busy (its slab) and waiting (flags, barrier).
+  /// thread takes the strips its slab reaches, its part of each: first the
+  /// even ones, then the odd ones; in each colour first the edge strips that
+  /// others wait for, then those inside, then an edge strip whose part waits
+  /// for the part to its left. An odd strip waits for its even neighbours
+  /// (flags), not for a barrier: measured, one barrier per colour had one
+  /// core waiting for the other 17–23 % of a 2-thread step. Timed: busy (its
+  /// slab) and waiting (flags, barrier).
   template <class F>
   void for_each_particle(F&& f) const {
     const int T = team_size(), t = thread_index();
@@ -205,29 +217,51 @@ class StripSchedule {
     // This call's mark, larger than any earlier one's: the builds counted
     // above, the calls since the last build below.
     const std::uint64_t mark = (n_builds_ << 20) + ++calls_[static_cast<std::size_t>(t) * calls_stride];
-    const int first = slab_begin_[static_cast<std::size_t>(t)], last = slab_begin_[static_cast<std::size_t>(t) + 1];
+    const int b0 = slab_begin_[static_cast<std::size_t>(t)], b1 = slab_begin_[static_cast<std::size_t>(t) + 1];
     Account& account = accounts_[static_cast<std::size_t>(t)];
     const double started = seconds_now();
     double flag_wait = 0.0;
-    const auto even = [&](int s) {
-      for_strip(s, f);
-      done_[static_cast<std::size_t>(s)].store(mark, std::memory_order_release);
-    };
-    const auto odd_at_edge = [&](int s) {
+    // Strip s's progress: mark·part_codes + u + 1 once thread u's part of it is done (parts go in thread order).
+    assert(T < static_cast<int>(part_codes));
+    const std::uint64_t base = mark * part_codes;
+    const auto wait_until = [&](int s, std::uint64_t value) {
+      if (s < 0 || s >= n_strips_) return;
+      if (done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) >= value) return;
       const double waiting_from = seconds_now();
-      wait_for(s - 1, mark);
-      wait_for(s + 1, mark);
+      for (int spins = 0; done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) < value; ++spins)
+        if (spins > 1000) std::this_thread::yield();  // more threads than cores: let the one we wait for run
       flag_wait += seconds_now() - waiting_from;
-      for_strip(s, f);
     };
-    if (first < last) {
-      const bool one_strip = last - first == 1;
-      if (first % 2 == 0) even(first);
-      if (!one_strip && (last - 1) % 2 == 0) even(last - 1);
-      for (int s = first + 2 - first % 2; s < last - 1; s += 2) even(s);
-      for (int s = first + 1 + first % 2; s < last - 1; s += 2) for_strip(s, f);  // its neighbours are ours, done
-      if (first % 2 == 1) odd_at_edge(first);
-      if (!one_strip && (last - 1) % 2 == 1) odd_at_edge(last - 1);
+    const auto fully_done = [&](int s) {
+      return base + static_cast<std::uint64_t>(owner_of_column(strip_begin(s + 1) - 1)) + 1;
+    };
+    if (b0 < b1) {
+      // The strips in visiting order, then one loop over them (one call site of f, which the compiler inlines).
+      int* visit = &visits_[static_cast<std::size_t>(t) * (static_cast<std::size_t>(n_strips_) + 1)];
+      int n_visits = 0;
+      const int s_lo = strip_of_first_[static_cast<std::size_t>(b0)], s_hi = strip_of_first_[static_cast<std::size_t>(b1 - 1)];
+      const bool left_split = b0 > strip_begin(s_lo);
+      for (int colour = 0; colour < 2; ++colour) {
+        // First the edge strips others wait for (not waiting themselves on a part to their left), then the
+        // inside, then the edge strip that waits for the part to its left.
+        const auto edge_first = [&](int s) { return s % 2 == colour && !(s == s_lo && left_split); };
+        if (edge_first(s_hi)) visit[n_visits++] = s_hi;
+        if (s_lo != s_hi && edge_first(s_lo)) visit[n_visits++] = s_lo;
+        for (int s = s_lo + 2 - (s_lo + colour) % 2; s < s_hi; s += 2) visit[n_visits++] = s;
+        if (s_lo % 2 == colour && left_split) visit[n_visits++] = s_lo;
+      }
+      for (int v = 0; v < n_visits; ++v) {
+        const int s = visit[v];
+        const int lo = std::max(b0, strip_begin(s)), hi = std::min(b1, strip_begin(s + 1));
+        if (lo > strip_begin(s)) wait_until(s, base + static_cast<std::uint64_t>(owner_of_column(lo - 1)) + 1);
+        if (s % 2 == 1) {  // after its even neighbours, whole (a neighbour of ours is done: one load)
+          wait_until(s - 1, fully_done(s - 1));
+          wait_until(s + 1, fully_done(s + 1));
+        }
+        const std::size_t end = column_offsets_[static_cast<std::size_t>(hi)];
+        for (std::size_t k = column_offsets_[static_cast<std::size_t>(lo)]; k < end; ++k) f(order_[k]);
+        done_[static_cast<std::size_t>(s)].store(base + static_cast<std::uint64_t>(t) + 1, std::memory_order_release);
+      }
     }
     const bool first_scatter = calls_[static_cast<std::size_t>(t) * calls_stride] == 1;  // since the build: P2G
     account.step.slab_busy += seconds_now() - started - flag_wait;
@@ -337,8 +371,8 @@ class StripSchedule {
     std::vector<double> shares;
     const double n = static_cast<double>(order_.size());
     for (std::size_t t = 0; t + 1 < slab_begin_.size() && n > 0; ++t)
-      shares.push_back(static_cast<double>(offsets_[static_cast<std::size_t>(slab_begin_[t + 1])] -
-                                           offsets_[static_cast<std::size_t>(slab_begin_[t])]) / n);
+      shares.push_back(static_cast<double>(column_offsets_[static_cast<std::size_t>(slab_begin_[t + 1])] -
+                                           column_offsets_[static_cast<std::size_t>(slab_begin_[t])]) / n);
     return shares;
   }
 
@@ -430,13 +464,14 @@ class StripSchedule {
   // Entries from one thread's row of counts_ (or cursors_) to the next: a
   // cache line more than the strips, so that two threads' counting loops
   // never write one line.
-  std::size_t row_stride() const { return static_cast<std::size_t>(n_strips_) + 8; }
-
-  // Until strip s (if there is one) has been scattered in the call marked `mark`.
-  void wait_for(int s, std::uint64_t mark) const {
-    if (s < 0 || s >= n_strips_) return;
-    for (int spins = 0; done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) < mark; ++spins)
-      if (spins > 1000) std::this_thread::yield();  // more threads than cores: let the one we wait for run
+  std::size_t row_stride() const { return static_cast<std::size_t>(n_columns_) + 8; }
+  // The first column of strip s (s = n_strips_: the end).
+  int strip_begin(int s) const { return s >= n_strips_ ? n_columns_ : s * width_; }
+  // The thread whose slab holds column c.
+  int owner_of_column(int c) const {
+    int u = 0;
+    while (u + 2 < static_cast<int>(slab_begin_.size()) && slab_begin_[static_cast<std::size_t>(u) + 1] <= c) ++u;
+    return u;
   }
 
   // Where thread t's columns of a box of n columns start (t = T: n).
@@ -460,25 +495,25 @@ class StripSchedule {
   // noise in the times would move it back and forth.
   void split_among(int T) {
     const bool same_team = slab_begin_.size() == static_cast<std::size_t>(T) + 1;
-    if (!same_team) slab_begin_.assign(static_cast<std::size_t>(T) + 1, n_strips_);
+    if (!same_team) slab_begin_.assign(static_cast<std::size_t>(T) + 1, n_columns_);
     slab_begin_[0] = 0;
-    slab_begin_[static_cast<std::size_t>(T)] = n_strips_;
+    slab_begin_[static_cast<std::size_t>(T)] = n_columns_;
     const std::size_t n = order_.size();
     const bool balanced = slab_start_.size() == static_cast<std::size_t>(T) + 1;
     const auto distance = [&](int s, double target) {
-      return std::abs(static_cast<double>(offsets_[static_cast<std::size_t>(s)]) - target);
+      return std::abs(static_cast<double>(column_offsets_[static_cast<std::size_t>(s)]) - target);
     };
     for (int t = 1; t < T; ++t) {
       const double target = balanced ? static_cast<double>(n) * slab_start_[static_cast<std::size_t>(t)]
                                      : static_cast<double>(thread_block(n, t, T).begin);
-      const auto it = std::lower_bound(offsets_.begin(), offsets_.end(), target);
-      auto s = std::min(static_cast<int>(it - offsets_.begin()), n_strips_);
+      const auto it = std::lower_bound(column_offsets_.begin(), column_offsets_.end(), target);
+      auto s = std::min(static_cast<int>(it - column_offsets_.begin()), n_columns_);
       if (s > 0 && distance(s - 1, target) < distance(s, target)) --s;
       const int before = slab_begin_[static_cast<std::size_t>(t)];
       if (same_team && balanced && !fixed_shares_ &&
           distance(before, target) <= distance(s, target) + hysteresis * static_cast<double>(n))
         s = before;
-      slab_begin_[static_cast<std::size_t>(t)] = std::clamp(s, slab_begin_[static_cast<std::size_t>(t) - 1], n_strips_);
+      slab_begin_[static_cast<std::size_t>(t)] = std::clamp(s, slab_begin_[static_cast<std::size_t>(t) - 1], n_columns_);
     }
   }
 
@@ -503,8 +538,8 @@ class StripSchedule {
   // The particles in slab t of this build (0 when this team did not build it), and in block t of this step.
   std::size_t slab_size(int t, int T) const {
     if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) return 0;
-    return offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t) + 1])] -
-           offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t)])];
+    return column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t) + 1])] -
+           column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t)])];
   }
   std::size_t block_size(int t, int T) const {
     const std::size_t n = order_.size();
@@ -524,6 +559,7 @@ class StripSchedule {
 
   static constexpr int axis = 0;
   static constexpr std::size_t calls_stride = 8;  // one cache line per thread's counter
+  static constexpr std::uint64_t part_codes = 2048;  // a strip's progress codes per scatter: threads' parts + 1
   static constexpr double hysteresis = 0.02;      // of the particles, before a slab boundary moves
 
   // One thread's times, on a cache line of its own: this step's, the totals, and its last sync point and end.
@@ -547,16 +583,18 @@ class StripSchedule {
   int order_q_;
   int width_;
   int n_strips_;
+  int n_columns_;
   // The strip of a stencil whose first x-DOF is c, min(c / width_, n_strips_ − 1), for c < the x cells: a load
   // where the division was an idiv per particle, 3 % of a 2D q = 2 step (perf).
   std::vector<int> strip_of_first_;
   std::vector<std::size_t> offsets_;
+  std::vector<std::size_t> column_offsets_;  // [column]: where the particles whose stencil starts there start in order_
   std::vector<std::size_t> counts_;   // [thread · row_stride() + strip]: particles of the thread's block in the strip
   std::vector<std::size_t> cursors_;  // [thread · row_stride() + strip]: where the thread puts its next one of the strip
-  std::vector<int> strip_of_;
+  std::vector<int> column_of_;
   std::vector<std::size_t> order_;
   bool ordered_ = false;
-  std::vector<int> slab_begin_;  // T+1 entries for the team that built it
+  std::vector<int> slab_begin_;  // T+1 column edges for the team that built it
   std::uint64_t n_builds_ = 0;
   std::vector<StencilBounds> stencil_bounds_;  // [thread]
   std::array<IndexBlock, 3> box_{};            // DOFs the stencils of the last build cover, per axis
@@ -572,7 +610,8 @@ class StripSchedule {
   ThreadBalance block_balance_;      // of the weights, the binning and the stress loop
   std::vector<double> column_start_; // T+1 cumulative shares of the grid loops' columns (empty: equal)
   ThreadBalance grid_balance_;       // of the grid updates, from their times
-  std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: mark of the last scatter of the (even) strip
+  mutable std::vector<int> visits_;  // [thread · (n_strips_ + 1) + k]: the k-th strip a scatter of the thread visits
+  std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: its progress in the last scatter (for_each_particle)
   std::unique_ptr<TeamBarrier> barrier_;                    // the step's barriers (a pointer: the schedule moves)
 };
 

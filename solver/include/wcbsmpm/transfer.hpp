@@ -39,7 +39,9 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
   using Sums = typename Grid<Dim>::Sums;
   constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
   const Vec<Dim> box_size = grid.size();
-  schedule.for_each_particle([&](std::size_t p) {
+  // always_inline: into the schedule's strip loop. Left to GCC, how much of a particle's work it inlined there
+  // changed with the loop around it: the 3D q = 2 step took 8 % longer with the same kernels (perf: G2P + remap).
+  schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
     const auto& w = weights[p];
     // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
     if (const std::uint8_t touched = faces & faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
@@ -124,7 +126,7 @@ template <int Dim, int Order>
 void particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
                        const StripSchedule& schedule, const Vec<Dim>& gravity, Grid<Dim>& grid) {
   particles_to_grid(particles, weights, schedule, grid);
-  schedule.for_each_particle([&](std::size_t p) {
+  schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
     const Vec<Dim> mb_p = particles.m_p[p] * gravity;
     for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double S_Ip, const Vec<Dim>&) {
       grid.sums_I[I].template segment<Dim>(Grid<Dim>::force_offset) += S_Ip * mb_p;
@@ -292,7 +294,7 @@ template <int Dim, int Order>
 void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>& weights, const StripSchedule& schedule,
                                  double dt, const Gate& gate, double t_new, double mass_threshold,
                                  const SlipWalls<Dim>& walls, Particles<Dim>& particles, Grid<Dim>& grid) {
-  schedule.for_each_particle([&](std::size_t p) {
+  schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
     grid_to_particle(grid, weights[p], dt, gate, t_new, walls, particles, p);
     scatter_remapped_momentum(particles, weights[p], p, grid);
   });

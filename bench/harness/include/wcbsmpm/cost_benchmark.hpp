@@ -143,7 +143,7 @@ std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditio
 /// slab_busy_fraction,block_busy_fraction,grid_fraction,wait_fraction,slab_ns_per_particle,block_ns_per_particle:
 /// each thread's share of the particle loops and where its step went (CostRow::thread_loads), for the
 /// configurations of more than one thread. Equal ns per particle with unequal shares is a split that could not
-/// follow the balance (a slab moves by whole strips); unequal ns per particle, a slower core or costlier particles.
+/// follow the balance (a slab moves by whole columns); unequal ns per particle, a slower core or costlier particles.
 std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
