@@ -417,7 +417,7 @@ class StripSchedule {
   /// The k-th particle in strip order (k itself when not ordered).
   std::size_t particle(std::size_t k) const { return ordered_ ? order_[k] : k; }
 
-  /// The strip order of the last build: particle indices, strip by strip.
+  /// The strip order of the last build: particle indices, strip by strip (column by column within one).
   const std::vector<std::size_t>& order() const { return order_; }
   /// After the caller put the particles in order(): index order is the strip
   /// order now, and particle(k) = k until the next build.
@@ -587,11 +587,11 @@ class StripSchedule {
   // The strip of a stencil whose first x-DOF is c, min(c / width_, n_strips_ − 1), for c < the x cells: a load
   // where the division was an idiv per particle, 3 % of a 2D q = 2 step (perf).
   std::vector<int> strip_of_first_;
-  std::vector<std::size_t> offsets_;
+  std::vector<std::size_t> offsets_;         // [strip]: where its particles start in order_ ([n_strips_]: n)
   std::vector<std::size_t> column_offsets_;  // [column]: where the particles whose stencil starts there start in order_
-  std::vector<std::size_t> counts_;   // [thread · row_stride() + strip]: particles of the thread's block in the strip
-  std::vector<std::size_t> cursors_;  // [thread · row_stride() + strip]: where the thread puts its next one of the strip
-  std::vector<int> column_of_;
+  std::vector<std::size_t> counts_;   // [thread · row_stride() + column]: particles of the thread's block in the column
+  std::vector<std::size_t> cursors_;  // [thread · row_stride() + column]: where the thread puts its next one of it
+  std::vector<int> column_of_;        // [particle]: the column its stencil starts in (the build's bin)
   std::vector<std::size_t> order_;
   bool ordered_ = false;
   std::vector<int> slab_begin_;  // T+1 column edges for the team that built it
