@@ -11,4 +11,8 @@ if(WCBSMPM_BUILD_BENCHMARKS)
   add_executable(kernels_benchmark kernels_benchmark.cpp)
   target_link_libraries(kernels_benchmark PRIVATE wcbsmpm_solver benchmark::benchmark wcbsmpm_warnings)
   target_compile_definitions(kernels_benchmark PRIVATE WCBSMPM_CASES_DIR="${PROJECT_SOURCE_DIR}/verification/cases")
+  # The floor under the step's waits: equal work between the step's synchronisations (two threads).
+  add_executable(team_sync_benchmark team_sync_benchmark.cpp)
+  target_link_libraries(team_sync_benchmark PRIVATE wcbsmpm_solver benchmark::benchmark wcbsmpm_warnings)
+  target_compile_definitions(team_sync_benchmark PRIVATE WCBSMPM_CASES_DIR="${PROJECT_SOURCE_DIR}/verification/cases")
 endif()

@@ -11,14 +11,11 @@
 #include "wcbsmpm/setup.hpp"
 #include "wcbsmpm/stepper.hpp"
 
+#include "benchmark_main.hpp"
 #include "roofline_counts.hpp"
 
 #include <benchmark/benchmark.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
-#include <cstdlib>
 #include <memory>
 #include <new>
 #include <string>
@@ -241,13 +238,4 @@ WCBSMPM_KERNELS(3, 3);
 }  // namespace
 
 // One thread unless OMP_NUM_THREADS says otherwise (the paper's numbers are serial).
-int main(int argc, char** argv) {
-#ifdef _OPENMP
-  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
-#endif
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return wcbsmpm::run_benchmarks(argc, argv, 1); }
