@@ -110,7 +110,7 @@ void BM_EqualWorkTeamStep(benchmark::State& b) {
   b.counters["threads"] = T;
 }
 
-// Phases of 256 to 16384 particles a thread: steps of about 10 µs to 0.7 ms on two threads, around the 2D steps at
+// Phases of 256 to 16384 particles a thread: steps of about 25 µs to 0.9 ms on two threads, around the 2D steps at
 // Δ = 0.01 m (0.15-0.3 ms) and the 3D ones (0.6-2 ms).
 BENCHMARK(BM_EqualWorkTeamStep)
     ->ArgsProduct({{256, 1024, 2048, 3072, 4096, 8192, 16384}, {1, 10}})
