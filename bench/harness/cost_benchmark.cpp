@@ -71,6 +71,14 @@ std::uint64_t state_checksum(const Particles<Dim>& particles) {
   return hash;
 }
 
+/// `count` steps of dt in one parallel region (Stepper::step_while), as run_case() steps; fewer after a failed one.
+template <int Dim, int Order>
+void steps_in_one_region(Stepper<Dim, Order>& stepper, double dt, long long count) {
+  if (count <= 0 || stepper.failure().failed) return;
+  long long done = 0;
+  stepper.step_while(dt, [&] { return ++done < count ? dt : 0.0; });
+}
+
 /// How many steps measure() takes: untimed warm-up, then timed windows of `window` steps.
 struct StepPlan {
   long long warm_up = 0;
@@ -113,7 +121,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
         std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
         make_gate(config), config.relative_mass_threshold, StepChecks{}, make_wall_contacts(config)));
     set_threads(count);
-    for (long long k = 0; k < plan.warm_up && !steppers.back()->failure().failed; ++k) steppers.back()->step(dt);
+    steps_in_one_region(*steppers.back(), dt, plan.warm_up);
   }
   const double rss_start_mib = resident_mib();
   for (auto& stepper : steppers) stepper->reset_times();  // the waits of the timed windows only
@@ -132,7 +140,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
       set_threads(threads[i]);
       Stepper<Dim, Order>& stepper = *steppers[i];
       const auto t0 = clock::now();
-      for (long long k = 0; k < w && !stepper.failure().failed; ++k) stepper.step(dt);
+      steps_in_one_region(stepper, dt, w);
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
       if (stepper.failure().failed) break;
       window_ms[i].push_back(ms / static_cast<double>(w));

@@ -309,7 +309,6 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   stop_requested = false;
   using clock = std::chrono::steady_clock;
   const auto wall_start = clock::now();
-  double step_seconds = 0.0;
   auto last_progress = wall_start;
   const double c0 = config.sound_speed_m_per_s;
   if (config.cfl) dt = *config.cfl * h_min / (c0 + max_speed(state));
@@ -319,14 +318,17 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   }
   const long long first_step = stepper.n_steps();
 
-  while (stepper.time() < config.end_time_s - 0.5 * dt) {
+  // The next step's Δt (the CFL limit at the fastest particle, or the fixed one), or 0 once the end time is reached.
+  auto next_dt = [&]() -> double {
+    if (stepper.time() >= config.end_time_s - 0.5 * dt) return 0.0;
     const double fastest = (config.cfl || stepper.n_steps() % 100 == 0) ? max_speed(state) : -1.0;
     if (config.cfl) dt = std::min(*config.cfl * h_min / (c0 + fastest), config.end_time_s - stepper.time());
     if (fastest >= 0.0) schedule.max_cfl_seen = std::max(schedule.max_cfl_seen, dt * (c0 + fastest) / h_min);
-
-    const auto t0 = clock::now();
-    stepper.step(dt);
-    step_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    return dt;
+  };
+  // After each step, on one thread while the others wait (Stepper::step_while): the wall pressure, a failure or an
+  // interrupt (which end the run with RunFailure), the samples, snapshots and progress line due; then the next Δt.
+  auto after_step = [&]() -> double {
     if (!stepper.failure().failed)
       pressure.after_step(stepper.grid(), gravity, dt, stepper.mass_threshold(), stepper.time());
 
@@ -357,12 +359,15 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       const auto now = clock::now();
       if (now - last_progress > std::chrono::seconds(2)) {
         last_progress = now;
-        const double ms = 1e3 * step_seconds / static_cast<double>(stepper.n_steps() - first_step);
+        const double ms = 1e3 * stepper.step_seconds() / static_cast<double>(stepper.n_steps() - first_step);
         log::progress(progress_line(stepper.n_steps(), stepper.time(), config.end_time_s, time_scale, ms,
                                     std::chrono::duration<double>(now - wall_start).count(), progress.time));
       }
     }
-  }
+    return next_dt();
+  };
+  if (const double first_dt = next_dt(); first_dt > 0.0) stepper.step_while(first_dt, after_step);
+  const double step_seconds = stepper.step_seconds();  // the steps' kernels and sorts, not the outputs between them
   if (schedule.last_sampled_step != stepper.n_steps()) sample();  // the final state
   probes.complete();
   pressure.complete();

@@ -17,7 +17,8 @@ if(WCBSMPM_SANITIZER_SIZED)
 else()
   target_compile_definitions(interrupt_restart_test PRIVATE WCBSMPM_RUN_END_S="0.25")
 endif()
-gtest_discover_tests(interrupt_restart_test PROPERTIES LABELS reliability)
+# Each on 1 and 2 threads (the 2-thread runs step in one parallel region, Stepper::step_while).
+gtest_discover_tests(interrupt_restart_test PROPERTIES LABELS reliability PROCESSORS 2)
 
 wcbsmpm_gtest(output_folder_test reliability output_folder_test.cpp)
 gtest_discover_tests(output_folder_test PROPERTIES LABELS reliability)

@@ -46,24 +46,37 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::vector<std::string> run_args(const fs::path& out) {
+// On two threads the run's steps share one parallel region, and the checkpoint, the failure record and the
+// RunFailure that ends the run happen between two steps inside it (Stepper::step_while).
+std::vector<std::string> run_args(const fs::path& out, const std::string& threads) {
   return {WCBSMPM_CLI, "run", std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300.toml", "--out", out.string(),
-          "--quiet", "--set", "domain.cell=0.04", "--set", std::string("time.end=") + WCBSMPM_RUN_END_S,
-          "--set", "output.vtu_dt=0.05", "--set", "output.snapshot_times=[]"};
+          "--quiet", "--threads", threads, "--set", "domain.cell=0.04",
+          "--set", std::string("time.end=") + WCBSMPM_RUN_END_S, "--set", "output.vtu_dt=0.05",
+          "--set", "output.snapshot_times=[]"};
 }
 
-TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
-  const fs::path base = fs::path(WCBSMPM_RUNS_DIR) / "interrupt";
+// The parameter: the thread count, as --threads takes it.
+class OnThreads : public testing::TestWithParam<int> {
+ protected:
+  std::string threads() const { return std::to_string(GetParam()); }
+};
+class Interrupt : public OnThreads {};
+class BlowUp : public OnThreads {};
+INSTANTIATE_TEST_SUITE_P(Threads, Interrupt, testing::Values(1, 2));
+INSTANTIATE_TEST_SUITE_P(Threads, BlowUp, testing::Values(1, 2));
+
+TEST_P(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
+  const fs::path base = fs::path(WCBSMPM_RUNS_DIR) / ("interrupt_" + threads() + "threads");
   fs::remove_all(base);
   const fs::path whole = base / "whole", cut = base / "cut";
-  ASSERT_EQ(wait_exit(spawn(run_args(whole))), 0);
+  ASSERT_EQ(wait_exit(spawn(run_args(whole, threads()))), 0);
   const std::string expected = slurp(whole / "probes.csv");
   const std::string expected_pressure = slurp(whole / "pressure.csv");  // the shipped case's wall sensors
   ASSERT_FALSE(expected_pressure.empty());
   const auto n_rows = std::count(expected.begin(), expected.end(), '\n');
 
   // Interrupt once about a third of the rows are written.
-  const pid_t pid = spawn(run_args(cut));
+  const pid_t pid = spawn(run_args(cut, threads()));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
     const std::string part = slurp(cut / "probes.csv.part");
@@ -83,19 +96,21 @@ TEST(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
   EXPECT_LT(std::count(partial.begin(), partial.end(), '\n'), n_rows) << "interrupted too late to test anything";
   EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "rows before the interrupt differ";
 
-  ASSERT_EQ(wait_exit(spawn({WCBSMPM_CLI, "run", "--restart", (cut / "checkpoint.bin").string(), "--out", cut.string(), "--quiet"})), 0);
+  ASSERT_EQ(wait_exit(spawn({WCBSMPM_CLI, "run", "--restart", (cut / "checkpoint.bin").string(), "--out", cut.string(),
+                             "--quiet", "--threads", threads()})),
+            0);
   EXPECT_TRUE(slurp(cut / "probes.csv") == expected) << "restarted probes.csv differs from the uninterrupted run";
   // Its means over the sampling interval too: the checkpoint keeps the sums of the interrupted interval.
   EXPECT_TRUE(slurp(cut / "pressure.csv") == expected_pressure) << "restarted pressure.csv differs";
 }
 
-TEST(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {
+TEST_P(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {
   // Δt forced to 40× the CFL limit: the explicit scheme is unstable and must
   // be caught at the first non-finite, out-of-box or out-of-range state.
-  const fs::path out = fs::path(WCBSMPM_RUNS_DIR) / "blow_up";
+  const fs::path out = fs::path(WCBSMPM_RUNS_DIR) / ("blow_up_" + threads() + "threads");
   fs::remove_all(out);
   fs::create_directories(out);
-  auto args = run_args(out);
+  auto args = run_args(out, threads());
   for (const char* s : {"time.dt=4.0e-3", "time.force=true", "output.dt=4.0e-3"}) {
     args.push_back("--set");
     args.push_back(s);

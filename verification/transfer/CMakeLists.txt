@@ -10,6 +10,11 @@ gtest_discover_tests(single_particle_transfer_test PROPERTIES LABELS transfer
 wcbsmpm_gtest(fused_passes_test transfer fused_passes_test.cpp)
 gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)
 
+# Many steps in one parallel region (Stepper::step_while): the doubles of one step at a time, the caller's Δt, no
+# step after a failed one, an exception carried out of the region; 1–3 threads.
+wcbsmpm_gtest(steps_in_one_region_test transfer steps_in_one_region_test.cpp)
+gtest_discover_tests(steps_in_one_region_test PROPERTIES LABELS transfer PROCESSORS 2)
+
 # The step's barrier (TeamBarrier): nobody leaves before all arrive, writes before it are seen after it; 1–4 threads.
 wcbsmpm_gtest(team_barrier_test transfer team_barrier_test.cpp)
 gtest_discover_tests(team_barrier_test PROPERTIES LABELS transfer PROCESSORS 2)

@@ -7,12 +7,15 @@
 #include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/particles.hpp"
 #include "wcbsmpm/strip_schedule.hpp"
+#include "wcbsmpm/team_barrier.hpp"
 #include "wcbsmpm/transfer.hpp"
 #include "wcbsmpm/weights.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -57,9 +60,21 @@ class Stepper {
     sort_buffers_.reserve(particles_.n_particles());
   }
 
-  /// Advance by dt (s): steps 1–9 with the weights of x_p^k, in one
-  /// parallel region (in_parallel_region).
-  void step(double dt);
+  /// Advance by dt (s): steps 1–9 with the weights of x_p^k.
+  void step(double dt) {
+    step_while(dt, [] { return 0.0; });
+  }
+
+  /// Steps until the caller stops them, all in one parallel region: first a
+  /// step of dt (s), then, after each step, next_dt() on one thread of the
+  /// region while the others wait, which returns the next step's dt or 0 to
+  /// stop. next_dt() sees every step, a failed one too (failure()), but no
+  /// step follows a failed one. An exception of next_dt() ends the steps and
+  /// leaves with the region. On two threads a region per step costs its fork
+  /// and join, 2 % of a 2D step at Δ = 0.01 m (docs/performance_threads.md);
+  /// two TeamBarriers between the steps take their place. The same doubles as
+  /// separate steps: the kernels run as in step(), between the same barriers.
+  void step_while(double dt, const std::function<double()>& next_dt);
 
   /// Steps between two reorderings of the particles (sort_particles): in 50
   /// steps at the CFL limit of the sound speed, a particle moves less than a
@@ -102,6 +117,26 @@ class Stepper {
   std::vector<double> thread_shares() const { return schedule_.slab_shares(); }
 
  private:
+  // One thread, before a step's kernels: the clock to t^{k+1} (the gate's time in step 5), the schedule and the
+  // offence records for the team.
+  void begin_step(double dt, int threads) {
+    step_started_ = seconds_now();
+    advance_clock(dt);
+    const std::size_t n = particles_.n_particles();
+    schedule_.prepare(n, threads);
+    first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
+    schedule_.start_region();
+  }
+
+  // One thread, after every thread has finished a step's kernels: the threads' times, the failure, the sort.
+  void finish_step(int threads) {
+    schedule_.end_region(threads);
+    report_first_bad_particle();
+    if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
+    ++n_steps_;
+    step_seconds_ += seconds_now() - step_started_;
+  }
+
   // Compensated sum so that t = k·Δt stays exact enough to hit output times.
   void advance_clock(double dt) {
     const double y = dt - clock_error_;
@@ -127,8 +162,8 @@ class Stepper {
   // calling thread outside one). Steps 5–6 and 7–9 + check are each one pass
   // over the particles (the same results as the separate kernels, bit for
   // bit). Six barriers: two in the build, one after each of P2G, the grid
-  // update, G2P + remap and the remapped velocity; the region's end is the
-  // seventh. The schedule times each thread's waits (StripSchedule, ThreadTimes).
+  // update, G2P + remap and the remapped velocity; step_while's barrier after
+  // the step is the seventh. The schedule times each thread's waits (StripSchedule, ThreadTimes).
   void run_kernels(double dt, double t_new) {
     schedule_.enter_region();
     // The weights on the schedule's block() (compute_weights' thread_block
@@ -204,26 +239,49 @@ class Stepper {
   StepFailure failure_;
   std::vector<std::array<std::size_t, 3>> first_bad_;  // [thread]: lowest index of each kind of offence
   double step_seconds_ = 0.0;
+  double step_started_ = 0.0;
+  TeamBarrier between_steps_;  // step_while's two barriers between steps
 };
 
 // Not inline: with the explicit instantiations below, a file that steps the dam-break fluid compiles
 // none of the kernels (they are compiled once, in stepper_2d.cpp and stepper_3d.cpp).
 template <int Dim, int Order, class Fluid>
-void Stepper<Dim, Order, Fluid>::step(double dt) {
-  const double started = seconds_now();
-  advance_clock(dt);  // the new time t^{k+1}, used by the gate in step 5
-  const double t_new = time_;
+void Stepper<Dim, Order, Fluid>::step_while(double dt, const std::function<double()>& next_dt) {
   const int threads = region_threads();
-  const std::size_t n = particles_.n_particles();
-  schedule_.prepare(n, threads);
-  first_bad_.assign(static_cast<std::size_t>(threads), {n, n, n});  // allocates only when the thread count grows
-  schedule_.start_region();
-  in_parallel_region([&] { run_kernels(dt, t_new); });
-  schedule_.end_region(threads);
-  report_first_bad_particle();
-  if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
-  ++n_steps_;
-  step_seconds_ += seconds_now() - started;
+  if (threads == 1) {  // no region at all on one thread (in_parallel_region)
+    do {
+      begin_step(dt, 1);
+      run_kernels(dt, time_);
+      finish_step(1);
+      dt = next_dt();
+    } while (dt > 0.0 && !failure_.failed);
+    return;
+  }
+  std::exception_ptr error;
+  bool stop = false;
+  begin_step(dt, threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int team = team_size();
+    for (;;) {
+      run_kernels(dt, time_);  // dt and t^{k+1}, which begin_step set before the barrier
+      between_steps_.arrive_and_wait(team);  // in place of the region's join
+      if (thread_index() == 0) {
+        finish_step(threads);
+        try {
+          dt = next_dt();
+        } catch (...) {  // must not leave the region: carried out of it
+          error = std::current_exception();
+          dt = 0.0;
+        }
+        stop = !(dt > 0.0) || failure_.failed;
+        if (!stop) begin_step(dt, threads);
+      }
+      between_steps_.arrive_and_wait(team);  // in place of the next region's fork
+      if (stop) break;
+    }
+  }
+  if (error) std::rethrow_exception(error);
 }
 
 // The solver's orders (basis.order = 1 to 5) in 2D and 3D with the weakly compressible fluid.

@@ -10,7 +10,8 @@ namespace wcbsmpm {
 /// (Stepper::run_kernels, StripSchedule). The scatters and grid updates are named after the stepper's: the
 /// schedule counts them since its last build, so the first scatter is P2G and the second G2P + remap.
 enum class SyncPoint : std::size_t {
-  region_start,               ///< from the master's last clock read before the region to the thread's first in it
+  region_start,               ///< from the master's last clock read before the step (before the region's fork or
+                              ///< the barrier after the step before) to the thread's first in the step
   binning,                    ///< the build's first barrier: every thread has counted its particles per strip
   ordering,                   ///< the build's second: every thread has put its particles in strip order
   p2g_flags,                  ///< the strip flags of the first scatter (an odd edge strip waits for its neighbours)
@@ -19,7 +20,8 @@ enum class SyncPoint : std::size_t {
   g2p_remap_flags,            ///< the strip flags of the second scatter (and of any later one)
   g2p_remap_barrier,          ///< the barrier that closes it
   remapped_velocity_barrier,  ///< the barrier that closes the second grid update (the remapped velocity of step 6)
-  region_end,                 ///< from the thread's last clock read in the region to the master's first after it
+  region_end,                 ///< from the thread's last clock read in the step to the master's first after the
+                              ///< barrier that ends it
   count
 };
 
