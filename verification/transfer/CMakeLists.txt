@@ -15,7 +15,8 @@ gtest_discover_tests(fused_passes_test PROPERTIES LABELS transfer PROCESSORS 2)
 wcbsmpm_gtest(steps_in_one_region_test transfer steps_in_one_region_test.cpp)
 gtest_discover_tests(steps_in_one_region_test PROPERTIES LABELS transfer PROCESSORS 2)
 
-# The step's barrier (TeamBarrier): nobody leaves before all arrive, writes before it are seen after it; 1–4 threads.
+# The step's barrier (TeamBarrier): nobody leaves before all arrive, writes before it are seen after it; 1–4 threads;
+# spin_until's spins before a yield by team size.
 wcbsmpm_gtest(team_barrier_test transfer team_barrier_test.cpp)
 gtest_discover_tests(team_barrier_test PROPERTIES LABELS transfer PROCESSORS 2)
 

@@ -1,5 +1,6 @@
 // TeamBarrier, the barrier of the step's parallel region: no thread leaves a generation before every thread has
 // arrived, and each sees what the others wrote before they arrived; with as many threads as cores and with more.
+// spin_until's count of spins before a yield, by team size.
 #include "wcbsmpm/team_barrier.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <thread>
 #include <vector>
 
 namespace wcbsmpm {
@@ -63,6 +65,19 @@ TEST(TeamBarrier, ServesTeamsOfDifferentSizesInTurn) {
     }
     EXPECT_EQ(stale, 0) << threads << " threads";
   }
+}
+
+// The waits spin long while the team fits the CPUs (a yield is a system call, and late to see the flag) and yield
+// soon once it does not (the thread waited for may not be running): on a 2-CPU machine the 3- and 4-thread rounds
+// above take the short count.
+TEST(SpinWait, YieldsSoonOnlyWhenTheTeamOutnumbersTheCpus) {
+  const int cpus = available_cpus();
+  ASSERT_GE(cpus, 1);
+  if (const unsigned hardware = std::thread::hardware_concurrency(); hardware > 0) {
+    EXPECT_LE(cpus, static_cast<int>(hardware));
+  }
+  EXPECT_EQ(spins_before_yield(1), spins_before_yield(cpus));
+  EXPECT_GT(spins_before_yield(cpus), 100 * spins_before_yield(cpus + 1));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include "wcbsmpm/grid.hpp"
 #include "wcbsmpm/parallel_region.hpp"
+#include "wcbsmpm/spin_wait.hpp"
 #include "wcbsmpm/team_barrier.hpp"
 #include "wcbsmpm/thread_times.hpp"
 #include "wcbsmpm/weights.hpp"
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <thread>
 #include <vector>
 
 namespace wcbsmpm {
@@ -228,8 +228,7 @@ class StripSchedule {
       if (s < 0 || s >= n_strips_) return;
       if (done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) >= value) return;
       const double waiting_from = seconds_now();
-      for (int spins = 0; done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) < value; ++spins)
-        if (spins > 1000) std::this_thread::yield();  // more threads than cores: let the one we wait for run
+      spin_until(T, [&] { return done_[static_cast<std::size_t>(s)].load(std::memory_order_acquire) >= value; });
       flag_wait += seconds_now() - waiting_from;
     };
     const auto fully_done = [&](int s) {

@@ -1,14 +1,15 @@
 // TeamBarrier: the barrier of the step's parallel region, a counter and a generation number spun on.
 #pragma once
 
+#include "wcbsmpm/spin_wait.hpp"
+
 #include <atomic>
-#include <thread>
 
 namespace wcbsmpm {
 
 /// A barrier for the threads of one parallel region: the last of the T
 /// threads to arrive resets the count and starts the next generation, the
-/// others spin until it has. Everything a thread wrote before it arrived is
+/// others spin until it has (spin_until). Everything a thread wrote before it arrived is
 /// visible to every thread after it leaves (the count's acquire-release
 /// increments, then the generation's release store and the waiters'
 /// acquire loads). The step's six synchronisations use it instead of
@@ -17,11 +18,6 @@ namespace wcbsmpm {
 /// and a 2D step at Δ = 0.01 m lasts about 0.2 ms on two threads.
 class TeamBarrier {
  public:
-  /// Spins before a waiting thread starts to yield its core: more threads
-  /// than cores, or another program on them, must let the thread waited for
-  /// run (as StripSchedule's strip flags do).
-  static constexpr int spins_before_yield = 1000;
-
   /// Called by each of the `threads` threads of the team; returns when all have called it.
   void arrive_and_wait(int threads) {
     const unsigned generation = generation_.load(std::memory_order_acquire);
@@ -30,8 +26,7 @@ class TeamBarrier {
       generation_.store(generation + 1, std::memory_order_release);
       return;
     }
-    for (int spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins)
-      if (spins > spins_before_yield) std::this_thread::yield();
+    spin_until(threads, [&] { return generation_.load(std::memory_order_acquire) != generation; });
   }
 
  private:

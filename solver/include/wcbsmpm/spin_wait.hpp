@@ -1,0 +1,42 @@
+// spin_until(): how a thread of the step's region waits for the others (TeamBarrier, the strip flags of
+// StripSchedule): spinning on the flag, then yielding its core between looks.
+#pragma once
+
+#include <thread>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
+
+namespace wcbsmpm {
+
+/// The CPUs this process may run on (its affinity mask on Linux, as libgomp counts them).
+inline int available_cpus() {
+#ifdef __linux__
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
+#endif
+  const unsigned n = std::thread::hardware_concurrency();
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+/// Spins before a waiting thread starts to yield its core, in a team of `threads`. A team that fits the CPUs
+/// spins 2^17 times (about 35 µs on this VM, longer than the step's waits): each `sched_yield` is a system call,
+/// and a thread inside one sees the flag late. With 1000 spins (0.27 µs) the 2D q = 1 step at Δ = 0.01 m on two
+/// threads took 1.05× longer and waited 3 points more of it (docs/performance_threads.md, "Spinning before
+/// yielding"). A team larger than the CPUs yields after 1000: the thread waited for may not be running. libgomp
+/// does the same (GOMP_SPINCOUNT 300 000, and 100 when the threads outnumber the CPUs).
+inline int spins_before_yield(int threads) {
+  static const int cpus = available_cpus();
+  return threads <= cpus ? 1 << 17 : 1000;
+}
+
+/// Returns once done() is true; a thread of a team of `threads` spins on it, then yields between looks.
+template <class Done>
+void spin_until(int threads, Done&& done) {
+  const int spins_before = spins_before_yield(threads);
+  for (int spins = 0; !done(); ++spins)
+    if (spins > spins_before) std::this_thread::yield();
+}
+
+}  // namespace wcbsmpm
