@@ -248,7 +248,7 @@ class Stepper {
 template <int Dim, int Order, class Fluid>
 void Stepper<Dim, Order, Fluid>::step_while(double dt, const std::function<double()>& next_dt) {
   const int threads = region_threads();
-  if (threads == 1) {  // no region at all on one thread (in_parallel_region)
+  if (threads == 1) {  // no region at all on one thread: libgomp's team of one costs system calls (in_parallel_region)
     do {
       begin_step(dt, 1);
       run_kernels(dt, time_);
