@@ -229,6 +229,36 @@ TEST(ThreadTimes, CountEachThreadsParticlesInItsSlabAndBlockAsTheSplitGivesThem)
   }
 }
 
+// The clear before the build is a grid loop, split among the threads by the grid loops' balance
+// (StripSchedule::clear_box): its time goes to ThreadTimes::grid, which that balance reads, and not to
+// block_busy, which splits the particle loops. Counted in the block, a thread with the larger share of the clear
+// got fewer particles; measured on two threads, 2D at Δ = 0.01 m, it then waited about 2.5 % of the step at the
+// binning and the other as long at the step's end (docs/performance_threads.md). Here a 20 ms wait stands for
+// the clear; the binning of 450 particles after it takes microseconds.
+TEST(ThreadTimes, TheClearBeforeTheBuildCountsAsGridTimeNotInTheBlock) {
+  const CaseConfig config = dam_break<2>(2);
+  const auto fluid = make_fluid(config);
+  const Grid<2> grid = make_grid<2>(config);
+  const Particles<2> particles = make_particles<2>(config, grid, fluid.eos);
+  const TensorBasis<2, 2> basis(grid.knot_vectors());
+  std::vector<ParticleWeights<2, 2>> weights(particles.n_particles());
+  compute_weights(basis, particles, weights);
+  StripSchedule schedule(grid, 2);
+  schedule.prepare(particles.n_particles(), 1);
+  schedule.start_region();
+  schedule.enter_region();
+  constexpr double clear_s = 0.02;
+  for (const double start = seconds_now(); seconds_now() - start < clear_s;) {
+  }
+  schedule.end_clear();
+  schedule.build(weights);
+  schedule.leave_region();
+  schedule.end_region(1);
+  const ThreadTimes times = schedule.total_times(0);
+  EXPECT_GE(times.grid, clear_s);
+  EXPECT_LT(times.block_busy, clear_s);
+}
+
 // The balance's estimate (ThreadBalance), on given times: shares ∝ 1 / time per particle, a step's time
 // moves the estimate by a tenth of at most ×1.5, a thread without particles keeps its estimate, and a thread
 // not yet measured counts with the others' mean speed.

@@ -166,11 +166,12 @@ class Stepper {
   // the step is the seventh. The schedule times each thread's waits (StripSchedule, ThreadTimes).
   void run_kernels(double dt, double t_new) {
     schedule_.enter_region();
+    grid_.clear(schedule_.clear_box(grid_));  // no barrier: the build's two come before P2G
+    schedule_.end_clear();                    // its time to the grid loops' balance, which splits it
     // The weights on the schedule's block() (compute_weights' thread_block
     // unless balanced): the build bins the same block without a barrier.
     const IndexBlock mine = schedule_.block(particles_.n_particles());
     for (std::size_t p = mine.begin; p < mine.end; ++p) basis_.compute(particles_.x_p[p], weights_[p]);
-    grid_.clear(schedule_.clear_box(grid_));           // no barrier: the build's two come before P2G
     schedule_.build(weights_);
     scatter_particles_to_grid(particles_, weights_, schedule_, grid_, walls_.faces_in_contact_rule());  // steps 1–2
     update_grid(dt, mass_threshold_, gravity_, walls_, grid_, schedule_);          // steps 3–4

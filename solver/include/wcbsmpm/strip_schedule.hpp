@@ -306,6 +306,17 @@ class StripSchedule {
     account.last_sync = seconds_now();
     account.step.wait(SyncPoint::region_start, account.last_sync - region_start_);
   }
+  /// After the clear before the build (a grid loop on clear_box, split as
+  /// the grid updates are), each thread: its time goes to the grid loops'
+  /// times, whose balance splits it, and not to the block's, which would
+  /// give a thread fewer particles for a larger share of the clear.
+  void end_clear() const {
+    const auto t = static_cast<std::size_t>(thread_index());
+    if (t >= accounts_.size()) return;  // a schedule not prepared for this team: nothing is timed
+    const double now = seconds_now();
+    accounts_[t].step.grid += now - accounts_[t].last_sync;
+    accounts_[t].last_sync = now;
+  }
   /// The barrier that ends a grid update (update_grid, remapped_velocity_on_grid),
   /// each thread: the time since its last sync point went to the update, the
   /// barrier's wait to waiting. A plain barrier for a schedule not prepared
