@@ -1,6 +1,6 @@
 // TeamBarrier, the barrier of the step's parallel region: no thread leaves a generation before every thread has
 // arrived, and each sees what the others wrote before they arrived; with as many threads as cores and with more.
-// spin_until's count of spins before a yield, by team size.
+// spin_until's count of spins before a yield, by team size and OMP_WAIT_POLICY.
 #include "wcbsmpm/team_barrier.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
@@ -76,8 +77,27 @@ TEST(SpinWait, YieldsSoonOnlyWhenTheTeamOutnumbersTheCpus) {
   if (const unsigned hardware = std::thread::hardware_concurrency(); hardware > 0) {
     EXPECT_LE(cpus, static_cast<int>(hardware));
   }
-  EXPECT_EQ(spins_before_yield(1), spins_before_yield(cpus));
-  EXPECT_GT(spins_before_yield(cpus), 100 * spins_before_yield(cpus + 1));
+  EXPECT_EQ(spins_before_yield(2, 2, WaitPolicy::unset), spins_before_yield(1, 2, WaitPolicy::unset));
+  EXPECT_GT(spins_before_yield(2, 2, WaitPolicy::unset), 100 * spins_before_yield(3, 2, WaitPolicy::unset));
+  EXPECT_EQ(spins_before_yield(2, 2, WaitPolicy::active), spins_before_yield(2, 2, WaitPolicy::unset));
+  EXPECT_EQ(spins_before_yield(3, 2, WaitPolicy::active), spins_before_yield(3, 2, WaitPolicy::unset));
+  // This process's count is that of its CPUs and its environment.
+  const WaitPolicy policy = wait_policy_from(std::getenv("OMP_WAIT_POLICY"));
+  EXPECT_EQ(spins_before_yield(cpus), spins_before_yield(cpus, cpus, policy));
+  EXPECT_EQ(spins_before_yield(cpus + 1), spins_before_yield(cpus + 1, cpus, policy));
+}
+
+// OMP_WAIT_POLICY=passive (either word in any case, as libgomp reads it) makes a waiting thread yield its core at
+// once, in a team of any size; any other value leaves the counts above.
+TEST(SpinWait, PassivePolicyYieldsAtOnce) {
+  EXPECT_EQ(wait_policy_from("passive"), WaitPolicy::passive);
+  EXPECT_EQ(wait_policy_from("PASSIVE"), WaitPolicy::passive);
+  EXPECT_EQ(wait_policy_from("Active"), WaitPolicy::active);
+  EXPECT_EQ(wait_policy_from(nullptr), WaitPolicy::unset);
+  EXPECT_EQ(wait_policy_from("sleepy"), WaitPolicy::unset);
+  EXPECT_EQ(spins_before_yield(1, 2, WaitPolicy::passive), 0);
+  EXPECT_EQ(spins_before_yield(2, 2, WaitPolicy::passive), 0);
+  EXPECT_EQ(spins_before_yield(3, 2, WaitPolicy::passive), 0);
 }
 
 }  // namespace
