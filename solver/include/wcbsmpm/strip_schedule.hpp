@@ -146,7 +146,7 @@ class StripSchedule {
   /// before without a barrier; per-thread counts and a prefix sum over
   /// (column, thread) put every particle where a serial stable sort would,
   /// whatever the blocks. Two barriers; the time since the thread's last
-  /// sync point (the region's start) counts as busy in its block.
+  /// sync point (the region's start, or end_clear) counts as busy in its block.
   template <int Dim, int Order>
   void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
     const std::size_t n = weights.size(), C = static_cast<std::size_t>(n_columns_);
