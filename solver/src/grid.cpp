@@ -40,17 +40,17 @@ template <int Dim>
 void Grid<Dim>::clear() {
   // Shared out over the calling region's threads: a serial clear is a tenth
   // of a 2-thread step at Δ = 0.01 m.
-  clear(thread_band());
+  clear(thread_band(), rows_of_thread(all_dofs()));
 #pragma omp barrier
 }
 
 template <int Dim>
-void Grid<Dim>::clear(const DofBox<Dim>& box) {
-  for_each_dof(box, [&](DofIndex I) {
+void Grid<Dim>::clear(const DofBox<Dim>& records, const DofBox<Dim>& faces) {
+  for_each_dof(records, [&](DofIndex I) {
     sums_I[I].setZero();
     mv_bar_padded_I[I].setZero();
-    faces_touched_I[I] = 0;
   });
+  for_each_dof(faces, [&](DofIndex I) { faces_touched_I[I] = 0; });
 }
 
 template <int Dim>

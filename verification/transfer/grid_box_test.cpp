@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace wcbsmpm::verification {
@@ -47,7 +48,7 @@ struct GridLoops {
     std::vector<ParticleWeights<Dim, Order>> weights(particles.n_particles());
     compute_weights(basis, particles, weights);
     if (boxed) {
-      grid.clear(schedule.clear_box(grid));
+      grid.clear(schedule.clear_box(grid), schedule.faces_clear_box(grid));
       schedule.build(weights);
       scatter_particles_to_grid(particles, weights, schedule, grid);
       update_grid(dt, threshold, gravity, walls, grid, schedule.grid_box(grid));
@@ -87,6 +88,44 @@ TYPED_TEST(GridBox, MovedParticlesLeaveTheGridAsLoopsOverAllDofsDo) {
   const std::size_t in_box = n_dofs_in(moved.schedule.grid_box(moved.grid));
   EXPECT_EQ(in_box, static_cast<std::size_t>(std::pow(Order + 2, Dim)));
   EXPECT_LT(in_box, moved.grid.n_dofs());
+}
+
+// The clear before a build on a team of T threads (as Stepper::run_kernels: no barrier between the threads'
+// shares): the records split by columns (clear_box), the faces bytes by rows (faces_clear_box), so no thread's
+// share of one is its share of the other. Whatever the team, every DOF of the box must come out zero in the
+// three fields P2G sums into, and the two fields P2G does not write (a_v_I, v_bar_padded_I) untouched. Teams of
+// 1, 2, 3 and 16 threads: 16 is more than the box has rows (9–13) or columns (11–15), so some shares are empty.
+// Before a first build the box is the whole grid; after one, the block's stencils.
+TYPED_TEST(GridBox, EveryTeamsClearZeroesEveryDofOfTheBox) {
+  constexpr int Dim = TypeParam::dim, Order = TypeParam::order;
+  GridLoops<Dim, Order> loops;
+  Grid<Dim>& grid = loops.grid;
+  const Particles<Dim> particles = block(grid, 2);
+  for (const bool built : {false, true}) {
+    if (built) loops.transfer(particles, true);
+    const DofBox<Dim> whole = loops.schedule.clear_box(grid);  // outside a region: the whole box
+    ASSERT_EQ(n_dofs_in(whole), built ? static_cast<std::size_t>(std::pow(Order + 2, Dim)) : grid.n_dofs());
+    for (const int threads : {1, 2, 3, 16}) {
+      SCOPED_TRACE(testing::Message() << (built ? "after a build, " : "before a build, ") << threads << " threads");
+      for (DofIndex I = 0; I < grid.n_dofs(); ++I) {
+        grid.sums_I[I].setConstant(1.0);
+        grid.mv_bar_padded_I[I].setConstant(2.0);
+        grid.faces_touched_I[I] = 0xff;
+        grid.a_v_I[I].setConstant(3.0);
+        grid.v_bar_padded_I[I].setConstant(4.0);
+      }
+#pragma omp parallel num_threads(threads)
+      grid.clear(loops.schedule.clear_box(grid), loops.schedule.faces_clear_box(grid));
+      long left = 0, touched = 0;
+      grid.for_each_dof(whole, [&](DofIndex I) {
+        left += !grid.sums_I[I].isZero(0.0) + !grid.mv_bar_padded_I[I].isZero(0.0) + (grid.faces_touched_I[I] != 0);
+      });
+      for (DofIndex I = 0; I < grid.n_dofs(); ++I)
+        touched += (grid.a_v_I[I].array() != 3.0).any() + (grid.v_bar_padded_I[I].array() != 4.0).any();
+      EXPECT_EQ(left, 0);
+      EXPECT_EQ(touched, 0);
+    }
+  }
 }
 
 }  // namespace

@@ -29,6 +29,12 @@ struct DofBox {
     box.range[0] = {std::max(range[0].begin, columns.begin), std::min(range[0].end, columns.end)};
     return box;
   }
+  /// The DOFs of this box whose y-index is in `rows`.
+  DofBox with_rows(IndexBlock rows) const {
+    DofBox box = *this;
+    box.range[1] = {std::max(range[1].begin, rows.begin), std::min(range[1].end, rows.end)};
+    return box;
+  }
   /// The smallest box holding both.
   static DofBox hull(const DofBox& a, const DofBox& b) {
     if (a.empty()) return b;
@@ -39,6 +45,15 @@ struct DofBox {
     return box;
   }
 };
+
+/// The calling thread's rows (y-indices) of a box of DOFs: a thread_block
+/// of them, every column.
+template <int Dim>
+DofBox<Dim> rows_of_thread(const DofBox<Dim>& whole) {
+  const IndexBlock y = whole.range[1];
+  const IndexBlock rows = thread_block(y.end > y.begin ? y.end - y.begin : 0);
+  return whole.with_rows({y.begin + rows.begin, y.begin + rows.end});
+}
 
 /// f(I) for every DOF of a box, row by row along x (I = Σ_a i_a stride[a]). A
 /// thread's share of a grid loop is the box of DOFs that the particles'
@@ -106,10 +121,15 @@ class Grid {
   }
 
   /// Zero the fields that P2G accumulates into. In a parallel region each
-  /// thread zeroes a band of columns, then all meet at a barrier.
+  /// thread zeroes a band of columns of the records and a band of rows of
+  /// the faces bytes, then all meet at a barrier.
   void clear();
-  /// Zero them on the DOFs of a box only, without a barrier.
-  void clear(const DofBox<Dim>& box);
+  /// Zero them without a barrier: the records (sums_I, mv_bar_padded_I) on
+  /// the DOFs of one box, the faces bytes (faces_touched_I) on those of
+  /// another. A thread's share of the bytes is whole rows: a row of a box
+  /// is a cache line or two of them, and split by columns both threads'
+  /// stores went to every row's lines (rows_of_thread).
+  void clear(const DofBox<Dim>& records, const DofBox<Dim>& faces);
 
   /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
   /// line in 3D) so that a particle's row of DOFs is one stream of stores and
