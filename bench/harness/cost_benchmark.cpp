@@ -7,6 +7,7 @@
 #include <malloc.h>
 #endif
 
+#include "wcbsmpm/independent_runs.hpp"
 #include "wcbsmpm/setup.hpp"
 #include "wcbsmpm/stepper.hpp"
 #ifdef _OPENMP
@@ -71,6 +72,13 @@ std::uint64_t state_checksum(const Particles<Dim>& particles) {
   return hash;
 }
 
+/// The median of a non-empty list (the upper one of an even count).
+double median(std::vector<double> values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
 /// `count` steps of dt in one parallel region (Stepper::step_while), as run_case() steps; fewer after a failed one.
 template <int Dim, int Order>
 void steps_in_one_region(Stepper<Dim, Order>& stepper, double dt, long long count) {
@@ -84,6 +92,7 @@ struct StepPlan {
   long long warm_up = 0;
   long long timed = 1;
   long long window = 500;
+  bool independent_runs = true;  // time each count's independent runs (CostRow::independent_speedup)
 };
 
 struct Measurement {
@@ -95,8 +104,10 @@ struct Measurement {
 /// Times one configuration on every count of `threads`: one state per count, each warmed up on its own
 /// count, then the timing windows in turn (window k on every count, then window k + 1). The counts
 /// compared are so timed seconds apart over the same stretch of the flow, under the same load and the
-/// same phase of a shared machine, not one whole run after the other. The memory columns are the
-/// process's, with every count's state in it.
+/// same phase of a shared machine, not one whole run after the other. With plan.independent_runs and a
+/// 1-thread count, each round ends with a window of independent runs per count T > 1 (T 1-thread states of
+/// their own, step_independently) as long as that round's 1-thread window. The memory columns are the
+/// process's, with every count's state in it and the independent runs'.
 template <int Dim, int Order>
 std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int>& threads, const StepPlan& plan) {
 #ifdef __GLIBC__
@@ -113,22 +124,39 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
   };
   const auto fluid = make_fluid(config);
   const double dt = *config.time_step_s;
-  std::vector<std::unique_ptr<Stepper<Dim, Order>>> steppers;
-  for (const int count : threads) {
+  // A state of the configuration, warmed up on `count` threads.
+  const auto warmed_up_state = [&](int count) {
     auto grid = make_grid<Dim>(config);
     auto particles = make_particles<Dim>(config, grid, fluid.eos);
-    steppers.push_back(std::make_unique<Stepper<Dim, Order>>(
+    auto stepper = std::make_unique<Stepper<Dim, Order>>(
         std::move(grid), std::move(particles), fluid, make_vector<Dim>(config.gravity_m_per_s2),
-        make_gate(config), config.relative_mass_threshold, StepChecks{}, make_wall_contacts(config)));
+        make_gate(config), config.relative_mass_threshold, StepChecks{}, make_wall_contacts(config));
     set_threads(count);
-    steps_in_one_region(*steppers.back(), dt, plan.warm_up);
-  }
+    steps_in_one_region(*stepper, dt, plan.warm_up);
+    return stepper;
+  };
+  std::vector<std::unique_ptr<Stepper<Dim, Order>>> steppers;
+  for (const int count : threads) steppers.push_back(warmed_up_state(count));
+  // The independent runs: count T > 1 has T states of its own, each stepped on one thread.
+  const auto one_thread = std::find(threads.begin(), threads.end(), 1);
+  const bool time_independent = plan.independent_runs && one_thread != threads.end() &&
+                                std::any_of(threads.begin(), threads.end(), [](int count) { return count > 1; });
+  const auto serial_index = static_cast<std::size_t>(one_thread - threads.begin());
+  std::vector<std::vector<std::unique_ptr<Stepper<Dim, Order>>>> independent(threads.size());
+  std::vector<std::vector<Stepper<Dim, Order>*>> independent_runs(threads.size());
+  for (std::size_t i = 0; i < threads.size() && time_independent; ++i)
+    for (int r = 0; r < threads[i] && threads[i] > 1; ++r) {
+      independent[i].push_back(warmed_up_state(1));
+      independent_runs[i].push_back(independent[i].back().get());
+    }
   const double rss_start_mib = resident_mib();
   for (auto& stepper : steppers) stepper->reset_times();  // the waits of the timed windows only
   using clock = std::chrono::steady_clock;
   std::vector<std::vector<double>> window_ms(threads.size());
   std::vector<double> total_ms(threads.size(), 0.0);
   std::vector<long long> timed_steps(threads.size(), 0);
+  std::vector<std::vector<double>> independent_speedups(threads.size());
+  std::vector<bool> independent_failed(threads.size(), false);
   // A failed step ends the configuration: the states are bit-identical, so every count fails there. The
   // window that failed is not timed.
   const auto failed = [&] {
@@ -146,6 +174,21 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
       window_ms[i].push_back(ms / static_cast<double>(w));
       total_ms[i] += ms;
       timed_steps[i] += w;
+    }
+    // The independent runs, after the round's windows, each for as long as the round's 1-thread window took.
+    const bool round_timed = time_independent && !failed() &&
+                             window_ms[serial_index].size() > independent_speedups[serial_index].size();
+    if (round_timed) {
+      const double serial_s = 1e-3 * window_ms[serial_index].back() * static_cast<double>(w);
+      independent_speedups[serial_index].push_back(1.0);
+      for (std::size_t i = 0; i < threads.size(); ++i) {
+        if (independent_runs[i].empty() || independent_failed[i]) continue;
+        const std::vector<RunTime> runs = step_independently(independent_runs[i], dt, serial_s);
+        independent_failed[i] = std::any_of(independent_runs[i].begin(), independent_runs[i].end(),
+                                            [](const auto* s) { return s->failure().failed; });
+        if (!independent_failed[i])
+          independent_speedups[i].push_back(combined_speedup(serial_s / static_cast<double>(w), runs));
+      }
     }
     done += w;
   }
@@ -177,12 +220,8 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     row.ms_per_step_first_window = window_ms[i].empty() ? no_window : window_ms[i].front();
     row.ms_per_step_last_window = window_ms[i].empty() ? no_window : window_ms[i].back();
     row.ms_per_step = no_window;
-    if (!window_ms[i].empty()) {
-      std::vector<double> sorted = window_ms[i];
-      const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-      std::nth_element(sorted.begin(), middle, sorted.end());
-      row.ms_per_step = *middle;
-    }
+    if (!window_ms[i].empty()) row.ms_per_step = median(window_ms[i]);
+    if (!independent_speedups[i].empty()) row.independent_speedup = median(independent_speedups[i]);
     row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
     row.state_checksum = state_checksum(steppers[i]->particles());
     if (const double step_s = steppers[i]->step_seconds(); step_s > 0.0) {
@@ -316,6 +355,7 @@ std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
         plan.warm_up = std::min<long long>(50, n_steps / 10);
         plan.timed = std::max<long long>(1, n_steps - plan.warm_up);
         plan.window = options.window_steps;
+        plan.independent_runs = options.independent_runs;
         // Thread counts innermost, their windows in turn: the rows to compare are timed over the same
         // seconds of the machine.
         progress(fmt::format("bench: {}D q = {} Δ = {} m, {} s of flow on {} thread(s){}", dim, order, cell,
@@ -343,19 +383,24 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
       "over the threads); the waits at their closing barriers are in the wait fractions, not in it\n"
       "# status: ok, or failed (the run stopped at the step that failed, at simulated time failed_at_s, for "
       "the reason in failure; the timings are those of the windows before it)\n"
+      "# independent_speedup: the speed-up over the 1-thread row that `threads` independent 1-thread runs of the "
+      "same configuration reached together, each on a thread of its own, stepping for as long as each round's "
+      "1-thread window (median over the rounds): what the machine gave that many threads of this work, nothing "
+      "shared and nothing to wait for; 1 on 1 thread; empty when not measured (no 1-thread row, no other "
+      "thread count, or --no-independent-runs)\n"
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
       "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,"
-      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure\n";
+      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup\n";
   for (const auto& r : rows)
     text += fmt::format(
         "{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g},{:016x},{:.4f},{:.4f},{:.4f},{},{},"
-        "{}\n",
+        "{},{}\n",
         r.dim,
         r.order, r.cell_m, r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ms_per_step_mean,
         r.ms_per_step_first_window, r.ms_per_step_last_window, r.ns_per_particle_step, r.rss_start_mib,
         r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum,
         r.wait_fraction_max, r.wait_fraction_mean, r.grid_update_fraction, r.failure.empty() ? "ok" : "failed", r.failure.empty() ? "" : fmt::format("{:.6g}", r.failed_at_s),
-        r.failure);
+        r.failure, std::isnan(r.independent_speedup) ? "" : fmt::format("{:.4f}", r.independent_speedup));
   return text;
 }
 
@@ -384,8 +429,8 @@ std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditio
 
 std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions) {
   std::string text =
-      "# wcbsmpm bench: each thread's share of the particle loops and where its step went (the rows of bench.csv "
-      "with more than one thread)\n" +
+      "# wcbsmpm bench: each thread's share of the particle loops and where its step went (every row of "
+      "bench.csv: a 1-thread row gives each loop's time per particle alone, the others' baseline)\n" +
       conditions_header(conditions) +
       "# slab_share, block_share: the particles of its slab (the two scatters) and of its block (weights, binning, "
       "stress), summed over the timed steps, over all threads'\n"
@@ -397,7 +442,6 @@ std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchCondit
       "dim,order,cell,threads,thread,slab_share,block_share,slab_busy_fraction,block_busy_fraction,grid_fraction,"
       "wait_fraction,slab_ns_per_particle,block_ns_per_particle\n";
   for (const auto& r : rows) {
-    if (r.threads < 2) continue;
     for (std::size_t t = 0; t < r.thread_loads.size(); ++t) {
       const auto& l = r.thread_loads[t];
       text += fmt::format("{},{},{},{},{},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.4g},{:.4g}\n", r.dim, r.order,
@@ -416,7 +460,8 @@ std::string cost_table_text(const std::vector<CostRow>& rows) {
   std::string table = fmt::format("{:>3} {:>5} {:>6} {:>9} {:>7} {:>10} {:>10} {:>8}", "dim", "order", "cell",
                                   "particles", "threads", "ms/step", "paper ms", "speedup");
   if (several_thread_counts)
-    table += fmt::format(" {:>20} {:>14} {:>11}", "speed-up vs 1 thread", "same as 1 thr.", "waiting max");
+    table += fmt::format(" {:>20} {:>8} {:>14} {:>11}", "speed-up vs 1 thread", "indep.", "same as 1 thr.",
+                         "waiting max");
   table += "\n";
   for (const auto& r : rows) {
     const bool timed = !std::isnan(r.ms_per_step);  // a run that failed before its first window is not
@@ -435,7 +480,8 @@ std::string cost_table_text(const std::vector<CostRow>& rows) {
       });
       const bool compare = r.threads > 1 && serial != rows.end();
       table += fmt::format(
-          " {:>20} {:>14} {:>11}", compare ? fmt::format("{:.2f}x", serial->ms_per_step / r.ms_per_step) : "-",
+          " {:>20} {:>8} {:>14} {:>11}", compare ? fmt::format("{:.2f}x", serial->ms_per_step / r.ms_per_step) : "-",
+          compare && !std::isnan(r.independent_speedup) ? fmt::format("{:.2f}x", r.independent_speedup) : "-",
           compare ? (serial->state_checksum == r.state_checksum ? "bit-identical" : "DIFFERENT") : "-",
           r.threads > 1 ? fmt::format("{:.1f} %", 100.0 * r.wait_fraction_max) : "-");
     }
@@ -497,6 +543,7 @@ std::vector<ScalingRow> run_scaling_benchmark(const CostBenchmarkOptions& option
   plan.warm_up = 50;
   plan.timed = options.scaling_steps;
   plan.window = std::max<long long>(1, options.scaling_steps / 10);  // a median over 10 windows
+  plan.independent_runs = false;  // scaling.csv has no column for it
   const auto base_set = [](int order) {
     return std::vector<std::string>{fmt::format("basis.order={}", order),
                                     fmt::format("domain.cell={}", scaling_cell_m),

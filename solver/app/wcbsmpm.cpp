@@ -105,21 +105,31 @@ int main(int argc, char** argv) {
       "  grid_update_fraction (the grid loops' share of the step: the clear before the binning and the\n"
       "  two grid updates, mean over the threads, the updates' closing barriers' waits excluded: those\n"
       "  are in the wait fractions),\n"
-      "  status (ok or failed),failed_at_s,failure (the step check that failed). A run\n"
+      "  status (ok or failed),failed_at_s,failure (the step check that failed),\n"
+      "  independent_speedup (see below). A run\n"
       "  that fails stops there and keeps its row, timed over the windows before the failure; the\n"
       "  other configurations still run, and the command exits with 2 after writing them all. Also\n"
       "  writes DIR/bench_waits.csv: for each row of more than one thread, each thread's wait at each\n"
       "  sync point of the step (region_start, binning, ordering, p2g_flags, p2g_barrier,\n"
       "  grid_update_barrier, g2p_remap_flags, g2p_remap_barrier, remapped_velocity_barrier,\n"
       "  region_end): dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step; and\n"
-      "  DIR/bench_threads.csv: for the same rows, each thread's share of the particle loops and where\n"
-      "  its step went: dim,order,cell,threads,thread,slab_share,block_share (its particles in the\n"
+      "  DIR/bench_threads.csv: for every row (a 1-thread row: each loop's cost alone, the baseline of\n"
+      "  the others), each thread's share of the particle loops and where its step went: dim,order,cell,threads,thread,slab_share,block_share (its particles in the\n"
       "  scatters' slab and in the per-particle loops' block, over all threads'),slab_busy_fraction,\n"
       "  block_busy_fraction,grid_fraction,wait_fraction (over the steps' wall time),\n"
       "  slab_ns_per_particle,block_ns_per_particle (busy time per particle and step: equal values\n"
       "  with unequal shares mean a split the balance could not make finer). Prints the table; with\n"
-      "  several --threads also each row's speed-up over the 1-thread row (ratio of the medians) and\n"
-      "  whether its result is bit-identical to it.\n"
+      "  several --threads also each row's speed-up over the 1-thread row (ratio of the medians), its\n"
+      "  independent runs' (indep., below) and whether its result is bit-identical to it.\n"
+      "  Independent runs: with a 1-thread count and another count T, each round of windows ends with T\n"
+      "  independent 1-thread runs of the configuration (states of their own, each on a thread of its\n"
+      "  own), stepping at once for as long as that round's 1-thread window took. independent_speedup is\n"
+      "  their steps a second together times the 1-thread row's time a step (median over the rounds):\n"
+      "  what the machine gave T threads of this work at that time, nothing shared and nothing to wait\n"
+      "  for, so the speed-up a split of one run can come to (on a shared VM it moves with the load\n"
+      "  and with how fast its vCPUs run together). 1 on 1 thread; empty without a 1-thread count,\n"
+      "  without another, or with --no-independent-runs, which saves that window (about 40 % of a 1,2\n"
+      "  study's time).\n"
       "* Scaling (--scaling): the 2D case at cell 0.02 m with the box, the water block and the gate x\n"
       "  scaled by k = sqrt(N / 1800) (1800: the particles of the unscaled case; cell, particles per cell\n"
       "  and dt kept, gauges dropped), for each N of --scaling-particles, each order and each thread\n"
@@ -157,6 +167,9 @@ int main(int argc, char** argv) {
   bench->add_option("--window", bench_options.window_steps, "Table 1: steps per timing window")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  bool no_independent_runs = false;
+  bench->add_flag("--no-independent-runs", no_independent_runs,
+                  "Table 1: skip the independent runs that measure what each thread count could reach (independent_speedup)");
   std::string bench_cases_dir;
   bench->add_option("--cases", bench_cases_dir,
                     fmt::format("folder of the shipped cases {} and\n"
@@ -204,6 +217,7 @@ int main(int argc, char** argv) {
   }
 
   if (*bench) {
+    bench_options.independent_runs = !no_independent_runs;
     try {
       if (bench_options.case_2d.empty())
         bench_options.case_2d = wcbsmpm::bench_case_path(wcbsmpm::bench_case_2d_name, bench_cases_dir);

@@ -2,10 +2,12 @@
 // the scaling study, the states of the thread counts timed in turn, the layout of bench.csv and of the
 // printed table, and where the verb finds its cases.
 #include "wcbsmpm/cost_benchmark.hpp"
+#include "wcbsmpm/independent_runs.hpp"
 #include "wcbsmpm/setup.hpp"
 
 #include <gtest/gtest.h>
 
+#include <sched.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -146,7 +148,7 @@ TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
   const std::string columns =
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
       "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,"
-      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure";
+      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup";
   EXPECT_NE(csv.find("\n" + columns), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,1,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
@@ -159,6 +161,7 @@ TEST(BenchTable, ShowsTheSpeedUpOverOneThreadOnlyWithSeveralThreadCounts) {
   EXPECT_NE(table.find("1.60x"), std::string::npos) << table;
   EXPECT_NE(table.find("bit-identical"), std::string::npos) << table;
   EXPECT_NE(table.find("DIFFERENT"), std::string::npos) << table;
+  EXPECT_NE(table.find("indep."), std::string::npos) << table;
 }
 
 /// The 2D q = 2 dam break at Δ = 0.04 m on 1, 2 and 3 threads for 66 steps (a warm-up of 6, then 60 timed) in
@@ -244,11 +247,11 @@ TEST(BenchWaits, ItemiseEachThreadsWaitBySyncPointAddingUpToItsTotal) {
   EXPECT_EQ(csv.find("\n2,2,0.04,1,"), std::string::npos) << csv;
 }
 
-/// bench_threads.csv: each thread's share of the particle loops and where its step went. On 2 and 3 threads the
-/// shares of a configuration add up to 1 (every particle in one slab and one block), a thread's busy, grid and
+/// bench_threads.csv: each thread's share of the particle loops and where its step went. On 1, 2 and 3 threads
+/// the shares of a configuration add up to 1 (every particle in one slab and one block), a thread's busy, grid and
 /// waiting fractions to no more than 1 (disjoint intervals of the step), its waits to its row of bench_waits.csv,
 /// its busy time per particle is positive where it had particles, and the file has one row per thread of each
-/// configuration of more than one thread.
+/// configuration, the 1-thread one included (the baseline of the others' ns per particle).
 TEST(BenchThreads, ShareTheParticlesAmongTheThreadsAndAccountForTheirTime) {
   const auto rows = wcbsmpm::run_cost_benchmark(short_study_on_three_thread_counts(), [](const std::string&) {});
   ASSERT_EQ(rows.size(), 3u);
@@ -283,9 +286,80 @@ TEST(BenchThreads, ShareTheParticlesAmongTheThreadsAndAccountForTheirTime) {
   std::istringstream lines(csv.substr(data + columns.size()));
   std::vector<std::string> data_rows;
   for (std::string line; std::getline(lines, line);) data_rows.push_back(line);
-  ASSERT_EQ(data_rows.size(), 2u + 3u) << csv;  // the 2- and 3-thread rows' threads
-  EXPECT_EQ(data_rows.front().rfind("2,2,0.04,2,0,", 0), 0u) << data_rows.front();
+  ASSERT_EQ(data_rows.size(), 1u + 2u + 3u) << csv;  // the 1-, 2- and 3-thread rows' threads
+  EXPECT_EQ(data_rows.front().rfind("2,2,0.04,1,0,1.00000,1.00000,", 0), 0u) << data_rows.front();
+  EXPECT_EQ(data_rows[1].rfind("2,2,0.04,2,0,", 0), 0u) << data_rows[1];
   EXPECT_EQ(data_rows.back().rfind("2,2,0.04,3,2,", 0), 0u) << data_rows.back();
+}
+
+/// The independent runs' arithmetic (independent_runs.hpp): the runs' rates add up, in units of the 1-thread row's step.
+/// Two runs each as fast as one thread alone give 2; one of them at half that speed 1.5; a run that took no
+/// time (it never ran) adds nothing.
+TEST(BenchIndependentRuns, AddsTheRunsRatesInStepsOfTheOneThreadRow) {
+  const double step_s = 2e-4;  // the 1-thread row: 0.2 ms a step
+  EXPECT_DOUBLE_EQ(wcbsmpm::combined_speedup(step_s, {{50, 0.01}, {50, 0.01}}), 2.0);
+  EXPECT_DOUBLE_EQ(wcbsmpm::combined_speedup(step_s, {{50, 0.01}, {25, 0.01}}), 1.5);
+  EXPECT_DOUBLE_EQ(wcbsmpm::combined_speedup(step_s, {{50, 0.01}, {0, 0.0}}), 1.0);
+}
+
+/// The 2D q = 2 dam break at Δ = 0.04 m, 1 and 2 threads, 126 steps (a warm-up of 12, then 114 timed in windows
+/// of 19: 6 rounds).
+wcbsmpm::CostBenchmarkOptions short_study_for_independent_runs() {
+  wcbsmpm::CostBenchmarkOptions o = short_study_on_three_thread_counts();
+  o.threads = {1, 2};
+  o.window_steps = 19;
+  o.end_time_s = 126 * *wcbsmpm::load_case(case_2d, {"domain.cell=0.04"}).time_step_s;
+  return o;
+}
+
+/// Two independent runs that share one CPU do together what one thread does alone: the process is confined to
+/// one CPU (its threads started after inherit it), so the 2-thread row's independent_speedup must be 1. The bound: each run
+/// takes its last step after the window's time is up, up to 1/19 more; the rest is what one CPU shared with
+/// other processes scatters a window of about 0.5 ms by (the median of 6 rounds is taken), within ±30 %. A
+/// speed-up that timed each run from its own start instead of the common release reads 2 here (a run the
+/// scheduler starts after the other's window has a window of its own), one in the wrong units orders of
+/// magnitude off.
+TEST(BenchIndependentRuns, TwoRunsSharingOneCpuReachWhatOneThreadDoes) {
+  cpu_set_t all;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(all), &all), 0);
+  int cpu = 0;
+  while (!CPU_ISSET(cpu, &all)) ++cpu;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
+  const auto rows = wcbsmpm::run_cost_benchmark(short_study_for_independent_runs(), [](const std::string&) {});
+  sched_setaffinity(0, sizeof(all), &all);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].independent_speedup, 1.0);
+  EXPECT_GT(rows[1].independent_speedup, 0.7);
+  EXPECT_LT(rows[1].independent_speedup, 1.3 + 1.0 / 19);
+  EXPECT_EQ(rows[1].state_checksum, rows[0].state_checksum);  // the independent runs leave the rows' states alone
+}
+
+/// The independent runs are timed only against a 1-thread row, for another count, and only when asked: with --no-independent-runs
+/// (independent_runs off), without a 1-thread count or with no other it is NaN, and bench.csv leaves the field empty; the
+/// 1-thread row's is 1 when they ran.
+TEST(BenchIndependentRuns, OnlyAgainstAOneThreadRowAndOnlyWhenAsked) {
+  wcbsmpm::CostBenchmarkOptions o = short_study_for_independent_runs();
+  o.end_time_s /= 3;  // 2 rounds
+  const auto measured = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(measured.size(), 2u);
+  EXPECT_EQ(measured[0].independent_speedup, 1.0);
+  EXPECT_TRUE(std::isfinite(measured[1].independent_speedup));
+  EXPECT_GT(measured[1].independent_speedup, 0.0);
+  const std::string csv = wcbsmpm::cost_table_csv(measured, {"abc", "2 cores", "", ""});
+  EXPECT_NE(csv.find(",ok,,,1.0000\n"), std::string::npos) << csv;
+  o.independent_runs = false;
+  for (const auto& r : wcbsmpm::run_cost_benchmark(o, [](const std::string&) {})) EXPECT_TRUE(std::isnan(r.independent_speedup));
+  o.independent_runs = true;
+  o.threads = {2};
+  const auto alone = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_TRUE(std::isnan(alone[0].independent_speedup));
+  EXPECT_NE(wcbsmpm::cost_table_csv(alone, {"abc", "2 cores", "", ""}).find(",ok,,,\n"), std::string::npos);
+  o.threads = {1};
+  EXPECT_TRUE(std::isnan(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).at(0).independent_speedup));
 }
 
 /// A configuration whose run fails keeps its row, marked, and the study goes on: the dam break at
@@ -325,7 +399,7 @@ TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
     EXPECT_LT(r.failed_at_s, o.end_time_s);
     EXPECT_LT(r.steps, 450);
     EXPECT_NE(csv.find(",failed," + std::to_string(r.failed_at_s).substr(0, 4)), std::string::npos) << csv;
-    EXPECT_NE(csv.find("," + r.failure + "\n"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("," + r.failure + ","), std::string::npos) << csv;
   }
   EXPECT_NE(wcbsmpm::cost_table_text(failed).find("FAILED at t = "), std::string::npos);
 
@@ -338,7 +412,7 @@ TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
     EXPECT_TRUE(r.failure.empty()) << r.failure;
     EXPECT_EQ(r.steps, 54);
   }
-  EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", ""}).find(",ok,,\n"), std::string::npos);
+  EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", ""}).find(",ok,,,"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
@@ -412,7 +486,7 @@ TEST(BenchCases, TheBenchVerbRunsOutsideTheProjectRoot) {
   ASSERT_EQ(bench(""), 0) << read(dir / "log.txt");
   const std::string csv = read(dir / "out/bench.csv");
   EXPECT_NE(csv.find("\n2,1,0.04,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",ok,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",ok,,,\n"), std::string::npos) << csv;  // one thread count: no independent runs
   std::filesystem::create_directories(dir / "empty");
   EXPECT_EQ(bench("--cases empty"), 1);
   EXPECT_NE(read(dir / "log.txt").find("empty/dambreak_lobovsky_h300.toml: cannot open the case file"),

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct CostBenchmarkOptions {
   double end_time_s = 0.2;                   ///< simulated time per configuration (s)
   std::vector<int> threads{1};               ///< every configuration is timed once per count, windows in turn
   int window_steps = 500;                    ///< steps per timing window
+  /// With a 1-thread count among `threads`: after each round of windows, a window of independent 1-thread
+  /// runs for each other count (CostRow::independent_speedup).
+  bool independent_runs = true;
   /// Scaling study: target particle counts (2D box scaled at Δ = 0.02 m), timed steps per level.
   std::vector<double> scaling_particles{1e3, 1e4, 1e5, 1e6};
   long long scaling_steps = 300;
@@ -70,6 +74,13 @@ struct CostRow {
   /// The two grid updates' share of the steps (mean over the threads), up to their closing barriers
   /// (ThreadTimes::grid): the waits at those barriers are in the wait fractions.
   double grid_update_fraction = 0.0;
+  /// The speed-up over the 1-thread row that `threads` independent 1-thread runs of the same configuration
+  /// reached together (median over the rounds; independent_runs.hpp): each round, after the rows' windows,
+  /// the runs step at once, each on a thread of its own, for as long as the 1-thread window took. What the
+  /// machine gave that many threads of this work at that time, with nothing shared and nothing to wait for: the
+  /// speed-up a split of one run can come to. 1 on 1 thread; NaN without a 1-thread count or another
+  /// count, with CostBenchmarkOptions::independent_runs off, or when no round completed.
+  double independent_speedup = std::numeric_limits<double>::quiet_NaN();
   /// What each thread's loops took over the timed windows (ThreadTimes), for the balance: [thread].
   struct ThreadLoad {
     double slab_share = 0.0;           ///< its slab's particles / all threads' (the scatters' split), over the steps
@@ -130,7 +141,7 @@ std::vector<CostRow> run_cost_benchmark(const CostBenchmarkOptions& options,
 
 /// bench.csv: a '#' header block, then dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,...,
 /// state_checksum,wait_fraction_max,wait_fraction_mean,grid_update_fraction,status ("ok" or "failed"),
-/// failed_at_s,failure (both empty when ok).
+/// failed_at_s,failure (both empty when ok),independent_speedup (empty when not measured).
 std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// bench_waits.csv: the same '#' header block, then dim,order,cell,threads,thread,sync_point,wait_fraction,
@@ -141,9 +152,10 @@ std::string cost_waits_csv(const std::vector<CostRow>& rows, const BenchConditio
 
 /// bench_threads.csv: the same '#' header block, then dim,order,cell,threads,thread,slab_share,block_share,
 /// slab_busy_fraction,block_busy_fraction,grid_fraction,wait_fraction,slab_ns_per_particle,block_ns_per_particle:
-/// each thread's share of the particle loops and where its step went (CostRow::thread_loads), for the
-/// configurations of more than one thread. Equal ns per particle with unequal shares is a split that could not
-/// follow the balance (a slab moves by whole columns); unequal ns per particle, a slower core or costlier particles.
+/// each thread's share of the particle loops and where its step went (CostRow::thread_loads), for every
+/// configuration: its 1-thread row is each loop's time per particle alone, against which the others' show what
+/// the split adds. Equal ns per particle with unequal shares is a split that could not follow the balance (a slab
+/// moves by whole columns); unequal ns per particle, a slower core or costlier particles.
 std::string cost_threads_csv(const std::vector<CostRow>& rows, const BenchConditions& conditions);
 
 /// The table printed on stdout; with several thread counts, each row with threads > 1 gets its speed-up
