@@ -21,13 +21,16 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
       n_cells_(n_cells),
       knots_(make_knots<Dim>(size, n_cells, order, std::make_index_sequence<Dim>{})),
       order_(order) {
-  std::size_t n = 1;
   for (int a = 0; a < Dim; ++a) {
     const auto i = static_cast<std::size_t>(a);
     spacing_[a] = size_[a] / n_cells_[i];
     n_dofs_[i] = n_cells_[i] + order;
-    stride_[i] = n;
-    n *= static_cast<std::size_t>(n_dofs_[i]);
+  }
+  // y fastest, then z, x slowest (Grid's comment says why).
+  std::size_t n = 1;
+  for (const std::size_t axis : fastest_first) {
+    stride_[axis] = n;
+    n *= static_cast<std::size_t>(n_dofs_[axis]);
   }
   faces_touched_I.assign(n, 0);
   sums_I.assign(n, Sums::Zero());
@@ -40,17 +43,17 @@ template <int Dim>
 void Grid<Dim>::clear() {
   // Shared out over the calling region's threads: a serial clear is a tenth
   // of a 2-thread step at Δ = 0.01 m.
-  clear(thread_band(), rows_of_thread(all_dofs()));
+  clear(thread_band());
 #pragma omp barrier
 }
 
 template <int Dim>
-void Grid<Dim>::clear(const DofBox<Dim>& records, const DofBox<Dim>& faces) {
-  for_each_dof(records, [&](DofIndex I) {
+void Grid<Dim>::clear(const DofBox<Dim>& box) {
+  for_each_dof(box, [&](DofIndex I) {
     sums_I[I].setZero();
     mv_bar_padded_I[I].setZero();
+    faces_touched_I[I] = 0;
   });
-  for_each_dof(faces, [&](DofIndex I) { faces_touched_I[I] = 0; });
 }
 
 template <int Dim>

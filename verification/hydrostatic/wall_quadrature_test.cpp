@@ -57,7 +57,9 @@ struct Layout {
     weights.resize(particles.n_particles());
     compute_weights(basis, particles, weights);
   }
-  DofIndex dof(int i, int j) const { return static_cast<DofIndex>(i) + grid.stride(1) * static_cast<DofIndex>(j); }
+  DofIndex dof(int i, int j) const {
+    return grid.stride(0) * static_cast<DofIndex>(i) + grid.stride(1) * static_cast<DofIndex>(j);
+  }
   int n_dofs_x() const { return grid.n_dofs(0); }
 
   /// Σ_p ∂S_(i,j)/∂x V_p / Δ for i = 0 … n_dofs_x − 1 along the interior row.
@@ -181,7 +183,7 @@ std::vector<double> slab_z_layer_sums(const char* placement_z) {
   for (std::size_t p = 0; p < particles.n_particles(); ++p) {
     volume += particles.V_p[p];
     for_each_stencil_dof(grid, weights[p], [&](DofIndex I, double, const Vec<3>& grad) {
-      layer[static_cast<std::size_t>(I / grid.stride(2))] += grad[2] * particles.V_p[p];
+      layer[static_cast<std::size_t>(grid.dof_indices(I)[2])] += grad[2] * particles.V_p[p];
     });
   }
   for (double& sum : layer) sum /= volume / grid.spacing()[2];

@@ -48,7 +48,7 @@ struct GridLoops {
     std::vector<ParticleWeights<Dim, Order>> weights(particles.n_particles());
     compute_weights(basis, particles, weights);
     if (boxed) {
-      grid.clear(schedule.clear_box(grid), schedule.faces_clear_box(grid));
+      grid.clear(schedule.clear_box(grid));
       schedule.build(weights);
       scatter_particles_to_grid(particles, weights, schedule, grid);
       update_grid(dt, threshold, gravity, walls, grid, schedule.grid_box(grid));
@@ -91,11 +91,10 @@ TYPED_TEST(GridBox, MovedParticlesLeaveTheGridAsLoopsOverAllDofsDo) {
 }
 
 // The clear before a build on a team of T threads (as Stepper::run_kernels: no barrier between the threads'
-// shares): the records split by columns (clear_box), the faces bytes by rows (faces_clear_box), so no thread's
-// share of one is its share of the other. Whatever the team, every DOF of the box must come out zero in the
-// three fields P2G sums into, and the two fields P2G does not write (a_v_I, v_bar_padded_I) untouched. Teams of
-// 1, 2, 3 and 16 threads: 16 is more than the box has rows (9–13) or columns (11–15), so some shares are empty.
-// Before a first build the box is the whole grid; after one, the block's stencils.
+// shares, StripSchedule::clear_box). Whatever the team, every DOF of the box must come out zero in the three
+// fields P2G sums into, and the two fields P2G does not write (a_v_I, v_bar_padded_I) untouched. Teams of 1, 2, 3
+// and 16 threads: 16 is more than the box has columns (11–15), so some shares are empty. Before a first build the
+// box is the whole grid; after one, the block's stencils.
 TYPED_TEST(GridBox, EveryTeamsClearZeroesEveryDofOfTheBox) {
   constexpr int Dim = TypeParam::dim, Order = TypeParam::order;
   GridLoops<Dim, Order> loops;
@@ -115,7 +114,7 @@ TYPED_TEST(GridBox, EveryTeamsClearZeroesEveryDofOfTheBox) {
         grid.v_bar_padded_I[I].setConstant(4.0);
       }
 #pragma omp parallel num_threads(threads)
-      grid.clear(loops.schedule.clear_box(grid), loops.schedule.faces_clear_box(grid));
+      grid.clear(loops.schedule.clear_box(grid));
       long left = 0, touched = 0;
       grid.for_each_dof(whole, [&](DofIndex I) {
         left += !grid.sums_I[I].isZero(0.0) + !grid.mv_bar_padded_I[I].isZero(0.0) + (grid.faces_touched_I[I] != 0);

@@ -130,25 +130,14 @@ struct OneParticle {
 
   /// Greville point ξ*_I of DOF I (per axis ξ*_{i_a}).
   Vec<Dim> greville(DofIndex I) const {
+    const std::array<int, Dim> i = grid.dof_indices(I);
     Vec<Dim> x;
-    for (int a = 0; a < Dim; ++a) {
-      const auto n = static_cast<DofIndex>(grid.n_dofs(a));
-      x[a] = grid.knot_vectors()[static_cast<std::size_t>(a)].greville(static_cast<int>(I % n));
-      I /= n;
-    }
+    for (std::size_t a = 0; a < Dim; ++a) x[static_cast<int>(a)] = grid.knot_vectors()[a].greville(i[a]);
     return x;
   }
 
   /// Per-axis index of DOF I.
-  std::array<int, Dim> dof_indices(DofIndex I) const {
-    std::array<int, Dim> i{};
-    for (int a = 0; a < Dim; ++a) {
-      const auto n = static_cast<DofIndex>(grid.n_dofs(a));
-      i[static_cast<std::size_t>(a)] = static_cast<int>(I % n);
-      I /= n;
-    }
-    return i;
-  }
+  std::array<int, Dim> dof_indices(DofIndex I) const { return grid.dof_indices(I); }
 
   /// Whether DOF I is on a wall normal to axis a (first or last DOF of that axis).
   bool on_wall(DofIndex I, int a) const {

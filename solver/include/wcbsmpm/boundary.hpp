@@ -147,7 +147,7 @@ class SlipWalls {
     const std::size_t k_end = Dim == 3 ? box.range[Dim - 1].end : 1;
     for (std::size_t k = Dim == 3 ? box.range[Dim - 1].begin : 0; k < k_end; ++k) {
       for (std::size_t i = box.range[0].begin; i < box.range[0].end; ++i) {
-        const DofIndex I = i + (Dim == 3 ? k * stride_[Dim - 1] : 0);
+        const DofIndex I = i * stride_[0] + (Dim == 3 ? k * stride_[Dim - 1] : 0);
         const double m_I = grid.m_I(I);
         const bool wetted = contact(1) == WallContact::holding || (grid.faces_touched_I[I] & bed_face);
         if (!wetted || m_I <= mass_threshold) continue;

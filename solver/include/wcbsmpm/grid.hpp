@@ -29,12 +29,6 @@ struct DofBox {
     box.range[0] = {std::max(range[0].begin, columns.begin), std::min(range[0].end, columns.end)};
     return box;
   }
-  /// The DOFs of this box whose y-index is in `rows`.
-  DofBox with_rows(IndexBlock rows) const {
-    DofBox box = *this;
-    box.range[1] = {std::max(range[1].begin, rows.begin), std::min(range[1].end, rows.end)};
-    return box;
-  }
   /// The smallest box holding both.
   static DofBox hull(const DofBox& a, const DofBox& b) {
     if (a.empty()) return b;
@@ -46,35 +40,32 @@ struct DofBox {
   }
 };
 
-/// The calling thread's rows (y-indices) of a box of DOFs: a thread_block
-/// of them, every column.
-template <int Dim>
-DofBox<Dim> rows_of_thread(const DofBox<Dim>& whole) {
-  const IndexBlock y = whole.range[1];
-  const IndexBlock rows = thread_block(y.end > y.begin ? y.end - y.begin : 0);
-  return whole.with_rows({y.begin + rows.begin, y.begin + rows.end});
-}
-
-/// f(I) for every DOF of a box, row by row along x (I = Σ_a i_a stride[a]). A
-/// thread's share of a grid loop is the box of DOFs that the particles'
-/// stencils cover, cut to the columns its own particles scatter to
-/// (StripSchedule::grid_box).
+/// f(I) for every DOF of a box, in memory order (I = Σ_a i_a stride[a], y
+/// the unit stride, x the largest: Grid): column by column, each column's
+/// y-runs contiguous. A thread's share of a grid loop is the box of DOFs
+/// that the particles' stencils cover, cut to its columns
+/// (StripSchedule::grid_box): one contiguous stretch of each field.
 template <int Dim, class Strides, class F>
 void for_each_dof_in_box(const DofBox<Dim>& box, const Strides& stride, F&& f) {
   if (box.empty()) return;
   const IndexBlock x = box.range[0], y = box.range[1];
   const IndexBlock z = Dim == 3 ? box.range[Dim - 1] : IndexBlock{0, 1};
   const std::size_t z_stride = Dim == 3 ? stride[Dim - 1] : 0;
-  for (std::size_t k = z.begin; k < z.end; ++k)
-    for (std::size_t j = y.begin; j < y.end; ++j) {
-      const DofIndex row = j * stride[1] + k * z_stride;
-      for (DofIndex I = row + x.begin; I < row + x.end; ++I) f(I);
+  for (std::size_t i = x.begin; i < x.end; ++i)
+    for (std::size_t k = z.begin; k < z.end; ++k) {
+      const DofIndex run = i * stride[0] + k * z_stride;
+      for (DofIndex I = run + y.begin; I < run + y.end; ++I) f(I);
     }
 }
 
 /// The box [0, L_0] × … of the computation, its cells and its DOFs.
 /// Fields are stored as structures of arrays, indexed by the flat DOF index
-/// I = i_0 + n_0·(i_1 + n_1·i_2).
+/// I = i_1 + n_1·i_0 in 2D and I = i_1 + n_1·(i_2 + n_2·i_0) in 3D: x, the
+/// axis the threads split the grid loops and the scatters along
+/// (StripSchedule), is the slowest, so that a thread's columns are one
+/// contiguous stretch of every field. With x fastest, each thread had a
+/// piece of every box row, and on two threads the grid loops took 2–4 times
+/// as long per DOF as on one (docs/performance_threads.md).
 template <int Dim>
 class Grid {
  public:
@@ -92,6 +83,21 @@ class Grid {
   std::size_t stride(int axis) const { return stride_[static_cast<std::size_t>(axis)]; }
   const std::array<std::size_t, Dim>& strides() const { return stride_; }
   const std::array<KnotVector, Dim>& knot_vectors() const { return knots_; }
+
+  /// Axes from the unit stride up: y, (z,) x.
+  static constexpr std::array<std::size_t, Dim> fastest_first = [] {
+    if constexpr (Dim == 2) return std::array<std::size_t, 2>{1, 0};
+    else return std::array<std::size_t, 3>{1, 2, 0};
+  }();
+  /// The per-axis indices (i_0, i_1, …) of the flat DOF index I.
+  std::array<int, Dim> dof_indices(DofIndex I) const {
+    std::array<int, Dim> i{};
+    for (std::size_t a = 0; a < Dim; ++a)
+      i[a] = static_cast<int>((I / stride_[a]) % static_cast<std::size_t>(n_dofs_[a]));
+    return i;
+  }
+  /// The DOF a steps along x from I (a stencil row's a-th DOF).
+  DofIndex along_x(DofIndex I, int a) const { return I + static_cast<std::size_t>(a) * stride_[0]; }
 
   /// Flat index of the first DOF of a particle's stencil.
   template <int Order>
@@ -121,15 +127,10 @@ class Grid {
   }
 
   /// Zero the fields that P2G accumulates into. In a parallel region each
-  /// thread zeroes a band of columns of the records and a band of rows of
-  /// the faces bytes, then all meet at a barrier.
+  /// thread zeroes a band of columns, then all meet at a barrier.
   void clear();
-  /// Zero them without a barrier: the records (sums_I, mv_bar_padded_I) on
-  /// the DOFs of one box, the faces bytes (faces_touched_I) on those of
-  /// another. A thread's share of the bytes is whole rows: a row of a box
-  /// is a cache line or two of them, and split by columns both threads'
-  /// stores went to every row's lines (rows_of_thread).
-  void clear(const DofBox<Dim>& records, const DofBox<Dim>& faces);
+  /// Zero them on the DOFs of a box only, without a barrier.
+  void clear(const DofBox<Dim>& box);
 
   /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
   /// line in 3D) so that a particle's row of DOFs is one stream of stores and
@@ -196,7 +197,7 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
       const double Sy = w.S[1][b], dSy = w.dS[1][b];
       for (int a = 0; a < s; ++a) {
         const Vec<2> grad(w.dS[0][a] * Sy, w.S[0][a] * dSy);
-        f(row + static_cast<std::size_t>(a), w.S[0][a] * Sy, grad);
+        f(grid.along_x(row, a), w.S[0][a] * Sy, grad);
       }
     }
   } else {
@@ -209,7 +210,7 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
         const double Syz = w.S[1][b] * Sz, dSy_z = w.dS[1][b] * Sz, Sy_dz = w.S[1][b] * dSz;
         for (int a = 0; a < s; ++a) {
           const Vec<3> grad(w.dS[0][a] * Syz, w.S[0][a] * dSy_z, w.S[0][a] * Sy_dz);
-          f(row + static_cast<std::size_t>(a), w.S[0][a] * Syz, grad);
+          f(grid.along_x(row, a), w.S[0][a] * Syz, grad);
         }
       }
     }
@@ -218,7 +219,7 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
 
 /// Visit a particle's stencil row by row along x (sum factorisation): for each
 /// of the (q+1)^(Dim−1) rows, f(I_row, S_t, dS_t) where the row holds the DOFs
-/// I_row + a, a = 0..q, with S_Ip = S[0][a]·S_t and
+/// grid.along_x(I_row, a), a = 0..q, with S_Ip = S[0][a]·S_t and
 /// ∇S_Ip = (dS[0][a]·S_t, S[0][a]·dS_t[0], …): S_t is the product of the
 /// transverse factors and dS_t[k] the same product with axis k+1
 /// differentiated. Kernels then apply the x-factors in a short inner loop.

@@ -167,7 +167,7 @@ class Stepper {
   void run_kernels(double dt, double t_new) {
     schedule_.enter_region();
     // No barrier after the clear: the build's two come before P2G.
-    grid_.clear(schedule_.clear_box(grid_), schedule_.faces_clear_box(grid_));
+    grid_.clear(schedule_.clear_box(grid_));
     schedule_.end_clear();  // its time to the grid loops' balance, which splits it
     // The weights on the schedule's block() (compute_weights' thread_block
     // unless balanced): the build bins the same block without a barrier.

@@ -396,23 +396,12 @@ class StripSchedule {
     return columns_of_thread(DofBox<Dim>::hull(box<Dim>(box_), box<Dim>(previous_box_)));
   }
 
-  /// The calling thread's share of the records' clear before the next
-  /// build (Grid::clear): the DOFs the stencils of the last build cover (all the scatters wrote), its
+  /// The calling thread's share of the clear before the next build: the
+  /// DOFs the stencils of the last build cover (all the scatters wrote), its
   /// columns_of_thread() of them. All of the grid before the first build.
   template <int Dim>
   DofBox<Dim> clear_box(const Grid<Dim>&) const {
     return columns_of_thread(box<Dim>(box_));
-  }
-  /// The calling thread's share of the faces bytes' clear before the next
-  /// build (Grid::clear): whole rows of the same DOFs, equal shares. Split
-  /// by the columns, both threads' byte stores went to each row's cache
-  /// line: measured on two threads, 2D at Δ = 0.01 m, that was a third of
-  /// the clear's excess over its 1-thread time per DOF. Their time goes to
-  /// the grid loops' balance with the records' (end_clear); a byte a DOF
-  /// against the records' 64 (2D) or 96 (3D), too little to mislead it.
-  template <int Dim>
-  DofBox<Dim> faces_clear_box(const Grid<Dim>&) const {
-    return rows_of_thread(box<Dim>(box_));
   }
 
   /// The calling thread's columns (x-indices) of a box of DOFs: consecutive

@@ -69,7 +69,7 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
         if constexpr (Dim == 3) with_S_x -= dS_t[1] * sigmaV_col[2];
         const Sums with_dS_x = -S_t * sigmaV_col[0];
         for (int a = 0; a <= Order; ++a)
-          grid.sums_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * with_S_x + w.dS[0][a] * with_dS_x;
+          grid.sums_I[grid.along_x(I_row, a)] += w.S[0][a] * with_S_x + w.dS[0][a] * with_dS_x;
       });
     } else if constexpr (Dim == 3) {
       // The per-field form on the record's two register-wide halves, [m, mv] and [f, 0] (Sums is 32-byte
@@ -87,7 +87,7 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
         Quad across = dS_t[0] * sigmaV_col[1];
         across += dS_t[1] * sigmaV_col[2];
         for (int a = 0; a <= Order; ++a) {
-          auto& sums = grid.sums_I[I_row + static_cast<std::size_t>(a)];
+          auto& sums = grid.sums_I[grid.along_x(I_row, a)];
           const double S_x = w.S[0][a], dS_x = w.dS[0][a];
           sums.template head<4>() += S_x * mass_momentum_row;
           sums.template tail<4>() -= dS_x * along_x + S_x * across;
@@ -101,7 +101,7 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
         Vec<Dim> across = dS_t[0] * sigmaV_p.col(1);
         if constexpr (Dim == 3) across += dS_t[1] * sigmaV_p.col(2);
         for (int a = 0; a <= Order; ++a) {
-          auto& sums = grid.sums_I[I_row + static_cast<std::size_t>(a)];
+          auto& sums = grid.sums_I[grid.along_x(I_row, a)];
           const double S_x = w.S[0][a], dS_x = w.dS[0][a];
           sums[0] += S_x * m_row;
           sums.template segment<Dim>(mv) += S_x * mv_row;
@@ -198,7 +198,7 @@ inline void interpolate_grid_motion(const Grid<Dim>& grid, const ParticleWeights
   Motion a_v_p = Motion::Zero();  // [Σ S_Ip a_I, Σ S_Ip v_I^{k+1}]
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
     Motion a_v_row = Motion::Zero();
-    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * grid.a_v_I[I_row + static_cast<std::size_t>(a)];
+    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * grid.a_v_I[grid.along_x(I_row, a)];
     a_v_p += S_t * a_v_row;
   });
   particles.v_p[p] += dt * a_v_p.template head<Dim>();
@@ -246,7 +246,7 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
   mv_p.template head<Dim>() = particles.m_p[p] * particles.v_p[p];
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
     const Padded mv_row = S_t * mv_p;
-    for (int a = 0; a <= Order; ++a) grid.mv_bar_padded_I[I_row + static_cast<std::size_t>(a)] += w.S[0][a] * mv_row;
+    for (int a = 0; a <= Order; ++a) grid.mv_bar_padded_I[grid.along_x(I_row, a)] += w.S[0][a] * mv_row;
   });
 }
 
@@ -319,7 +319,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
     for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
       Quad with_dS_S_x = Quad::Zero();
       for (int a = 0; a <= Order; ++a) {
-        const Padded& v = grid.v_bar_padded_I[I_row + static_cast<std::size_t>(a)];
+        const Padded& v = grid.v_bar_padded_I[grid.along_x(I_row, a)];
         with_dS_S_x += dS_S_x[static_cast<std::size_t>(a)].cwiseProduct(v.template replicate<2, 1>());
       }
       Quad row_factors;
@@ -332,7 +332,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
     Padded with_dS_x = Padded::Zero(), with_S_x = Padded::Zero();
     for (int a = 0; a <= Order; ++a) {
-      const Padded& v = grid.v_bar_padded_I[I_row + static_cast<std::size_t>(a)];
+      const Padded& v = grid.v_bar_padded_I[grid.along_x(I_row, a)];
       with_dS_x += w.dS[0][a] * v;
       with_S_x += w.S[0][a] * v;
     }
