@@ -9,7 +9,8 @@
 // region per step; 10 puts ten steps in one region with a TeamBarrier between them instead of a join and a fork
 // (what a region kept across steps would save). Counters per step: step_us, wait_max and wait_mean (a thread's
 // waits at the barriers and for the region's start and end, over the wall time; the largest over the threads and
-// their mean), region_wait_max (the region's start and end alone).
+// their mean), region_wait_max (the region's start and end alone). BM_SplitBoxStreaming: what splitting a
+// row-major box by columns costs a team against splitting it by rows (why the grid is stored x slowest).
 #include "wcbsmpm/case_config.hpp"
 #include "wcbsmpm/parallel_region.hpp"
 #include "wcbsmpm/setup.hpp"
@@ -115,6 +116,74 @@ void BM_EqualWorkTeamStep(benchmark::State& b) {
 BENCHMARK(BM_EqualWorkTeamStep)
     ->ArgsProduct({{256, 1024, 2048, 3072, 4096, 8192, 16384}, {1, 10}})
     ->ArgNames({"particles", "steps_per_region"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// A box of grid-like records, stored row by row, cleared and then updated by a team between barriers: split by
+// columns (each thread a piece of every row, as the grid loops were before the grid stored x slowest) or by rows
+// (each thread one contiguous stretch), against one thread on all of it (docs/performance_threads.md, "The grid
+// stored with x slowest"). Arguments: the split (0: one thread, 1: columns, 2: rows), rows, columns. Counters:
+// clear_us and update_us, a pass, the slowest thread's.
+struct alignas(64) BoxRecord {
+  double fields[8];
+};
+// Each thread's time in the two passes, on a cache line of its own.
+struct alignas(64) PassTimes {
+  double clear = 0.0;
+  double update = 0.0;
+};
+
+void BM_SplitBoxStreaming(benchmark::State& b) {
+  const auto split = static_cast<int>(b.range(0));
+  const auto rows = static_cast<std::size_t>(b.range(1)), columns = static_cast<std::size_t>(b.range(2));
+  const int T = split == 0 ? 1 : region_threads();
+  if (split != 0 && T < 2) {
+    b.SkipWithError("needs two threads or more (OMP_NUM_THREADS)");
+    return;
+  }
+  std::vector<BoxRecord> box(rows * columns, BoxRecord{});
+  std::vector<PassTimes> times(static_cast<std::size_t>(T));
+  constexpr int passes = 100;
+  for (auto _ : b) {
+#pragma omp parallel num_threads(T)
+    {
+      const auto t = static_cast<std::size_t>(thread_index());
+      const IndexBlock c = split == 1 ? thread_block(columns) : IndexBlock{0, columns};
+      const IndexBlock r = split == 2 ? thread_block(rows) : IndexBlock{0, rows};
+      for (int pass = 0; pass < passes; ++pass) {
+        const double started = seconds_now();
+        for (std::size_t j = r.begin; j < r.end; ++j)
+          for (std::size_t i = c.begin; i < c.end; ++i) box[j * columns + i] = BoxRecord{};
+        const double cleared = seconds_now();
+        for (std::size_t j = r.begin; j < r.end; ++j)
+          for (std::size_t i = c.begin; i < c.end; ++i) {
+            double* f = box[j * columns + i].fields;
+            f[0] += 1.0;
+            f[6] = 0.5 * f[0] + f[1];
+          }
+        const double updated = seconds_now();
+        benchmark::DoNotOptimize(box.data());
+        times[t].clear += cleared - started;
+        times[t].update += updated - cleared;
+#pragma omp barrier
+      }
+    }
+  }
+  double clear_max = 0.0, update_max = 0.0;
+  for (const PassTimes& th : times) {
+    clear_max = std::max(clear_max, th.clear);
+    update_max = std::max(update_max, th.update);
+  }
+  const double n = static_cast<double>(b.iterations()) * passes;
+  b.counters["clear_us"] = 1e6 * clear_max / n;
+  b.counters["update_us"] = 1e6 * update_max / n;
+  b.counters["threads"] = T;
+}
+
+// The 2D box of the Lobovský case at Δ = 0.01 m (about 32 rows of 160 columns), split three ways.
+BENCHMARK(BM_SplitBoxStreaming)
+    ->ArgsProduct({{0, 1, 2}, {32}, {160}})
+    ->ArgNames({"split", "rows", "columns"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
