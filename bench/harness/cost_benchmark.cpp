@@ -143,12 +143,8 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
                                 std::any_of(threads.begin(), threads.end(), [](int count) { return count > 1; });
   const auto serial_index = static_cast<std::size_t>(one_thread - threads.begin());
   std::vector<std::vector<std::unique_ptr<Stepper<Dim, Order>>>> independent(threads.size());
-  std::vector<std::vector<Stepper<Dim, Order>*>> independent_runs(threads.size());
   for (std::size_t i = 0; i < threads.size() && time_independent; ++i)
-    for (int r = 0; r < threads[i] && threads[i] > 1; ++r) {
-      independent[i].push_back(warmed_up_state(1));
-      independent_runs[i].push_back(independent[i].back().get());
-    }
+    for (int r = 0; r < threads[i] && threads[i] > 1; ++r) independent[i].push_back(warmed_up_state(1));
   const double rss_start_mib = resident_mib();
   for (auto& stepper : steppers) stepper->reset_times();  // the waits of the timed windows only
   using clock = std::chrono::steady_clock;
@@ -157,6 +153,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
   std::vector<long long> timed_steps(threads.size(), 0);
   std::vector<std::vector<double>> independent_speedups(threads.size());
   std::vector<bool> independent_failed(threads.size(), false);
+  long long independent_rounds = 0;
   // A failed step ends the configuration: the states are bit-identical, so every count fails there. The
   // window that failed is not timed.
   const auto failed = [&] {
@@ -175,17 +172,16 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
       total_ms[i] += ms;
       timed_steps[i] += w;
     }
-    // The independent runs, after the round's windows, each for as long as the round's 1-thread window took.
-    const bool round_timed = time_independent && !failed() &&
-                             window_ms[serial_index].size() > independent_speedups[serial_index].size();
-    if (round_timed) {
+    // The independent runs, after the round's windows (every count took its window unless one failed), each
+    // for as long as the round's 1-thread window took.
+    if (time_independent && !failed()) {
       const double serial_s = 1e-3 * window_ms[serial_index].back() * static_cast<double>(w);
-      independent_speedups[serial_index].push_back(1.0);
+      ++independent_rounds;
       for (std::size_t i = 0; i < threads.size(); ++i) {
-        if (independent_runs[i].empty() || independent_failed[i]) continue;
-        const std::vector<RunTime> runs = step_independently(independent_runs[i], dt, serial_s);
-        independent_failed[i] = std::any_of(independent_runs[i].begin(), independent_runs[i].end(),
-                                            [](const auto* s) { return s->failure().failed; });
+        if (independent[i].empty() || independent_failed[i]) continue;
+        const std::vector<RunTime> runs = step_independently(independent[i], dt, serial_s);
+        independent_failed[i] = std::any_of(independent[i].begin(), independent[i].end(),
+                                            [](const auto& s) { return s->failure().failed; });
         if (!independent_failed[i])
           independent_speedups[i].push_back(combined_speedup(serial_s / static_cast<double>(w), runs));
       }
@@ -221,6 +217,7 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     row.ms_per_step_last_window = window_ms[i].empty() ? no_window : window_ms[i].back();
     row.ms_per_step = no_window;
     if (!window_ms[i].empty()) row.ms_per_step = median(window_ms[i]);
+    if (i == serial_index && independent_rounds > 0) row.independent_speedup = 1.0;  // itself, by definition
     if (!independent_speedups[i].empty()) row.independent_speedup = median(independent_speedups[i]);
     row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
     row.state_checksum = state_checksum(steppers[i]->particles());

@@ -36,7 +36,7 @@ BasisMoments moments(const KnotVector& knots, int j) {
 // The index along axis a of the flat DOF index I.
 template <int Dim>
 int index_along(const Grid<Dim>& grid, DofIndex I, int a) {
-  return static_cast<int>((I / grid.stride(a)) % static_cast<std::size_t>(grid.n_dofs(a)));
+  return grid.dof_indices(I)[static_cast<std::size_t>(a)];
 }
 
 /// Faces on every wall of the test box: at a corner of the wall, across an interior knot, and in the middle;

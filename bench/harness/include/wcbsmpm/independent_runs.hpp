@@ -1,8 +1,8 @@
 // What the machine gives T threads of the same work: T independent 1-thread runs of the same configuration,
 // stepping together, each on a thread of its own with nothing shared and nothing to wait for. What they reach
 // over one thread alone is what the cores give that much work at that moment; a split of one run over T
-// threads can come to it and no further, whatever its balance (docs/performance_threads.md: on this VM the
-// second vCPU is up to 1.45× slower while both run, and the 1-thread step is the same in every phase).
+// threads can come to it and no further, whatever its balance (docs/performance_threads.md: on this VM two
+// such runs reach 1.9-2.0× one thread also in the hours in which the split of one run gave only 1.5-1.7×).
 #pragma once
 
 #include "wcbsmpm/parallel_region.hpp"
@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -42,7 +43,8 @@ inline double combined_speedup(double one_thread_s_per_step, const std::vector<R
 /// less of the window, not a window of its own. A stepper that has failed takes no step. An exception in a
 /// run is rethrown after all have ended.
 template <class Stepper>
-std::vector<RunTime> step_independently(const std::vector<Stepper*>& steppers, double dt, double seconds) {
+std::vector<RunTime> step_independently(const std::vector<std::unique_ptr<Stepper>>& steppers, double dt,
+                                        double seconds) {
   const std::size_t n = steppers.size();
   std::vector<RunTime> times(n);
   std::vector<std::exception_ptr> errors(n);
