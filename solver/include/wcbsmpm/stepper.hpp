@@ -168,10 +168,10 @@ class Stepper {
     schedule_.enter_region();
     // No barrier after the clear: the build's two come before P2G.
     grid_.clear(schedule_.clear_box(grid_));
-    schedule_.end_clear();  // its time to the grid loops' balance, which splits it
-    // The weights on the schedule's block() (compute_weights' thread_block
+    schedule_.end_clear();  // its time to the clear's own balance, which splits it
+    // The weights on the schedule's bin_block() (compute_weights' thread_block
     // unless balanced): the build bins the same block without a barrier.
-    const IndexBlock mine = schedule_.block(particles_.n_particles());
+    const IndexBlock mine = schedule_.bin_block(particles_.n_particles());
     for (std::size_t p = mine.begin; p < mine.end; ++p) basis_.compute(particles_.x_p[p], weights_[p]);
     schedule_.build(weights_);
     scatter_particles_to_grid(particles_, weights_, schedule_, grid_, walls_.faces_in_contact_rule());  // steps 1–2

@@ -98,9 +98,11 @@ class ThreadBalance {
 /// instead. The results do not depend on the shares. Slabs, not strips
 /// handed out dynamically, for the cache reason above; a slab boundary moves
 /// by whole columns, so the scatters balance to within a column's particles.
-/// The grid loops (the clear, the two grid updates) split the columns of
-/// the DOFs the stencils cover by a balance of their own, on their own times
-/// (columns_of_thread).
+/// The grid loops split the columns of the DOFs the stencils cover by
+/// balances of their own, on their own times: the two grid updates by one
+/// (columns_of_thread), the clear by another (clear_box). Likewise the
+/// weights and the binning (bin_block) and the stress loop (block) each
+/// have their own shares of the particles.
 /// Timing: each thread adds up where its step went (ThreadTimes): the waits
 /// at the schedule's barriers and flags, its busy time in the particle
 /// loops, the grid updates. Read, it changes nothing in the results.
@@ -141,19 +143,21 @@ class StripSchedule {
   /// Bin the particles by the x-cell of their stencil (a stable counting
   /// sort, O(n), no allocation once prepared) and split the columns among the
   /// threads of the calling region. Called by every thread of the region (or
-  /// outside one). Each thread bins its block() of the particles (its
+  /// outside one). Each thread bins its bin_block() of the particles (its
   /// thread_block unless balanced), whose weights it may have computed just
   /// before without a barrier; per-thread counts and a prefix sum over
   /// (column, thread) put every particle where a serial stable sort would,
   /// whatever the blocks. Two barriers; the time since the thread's last
-  /// sync point (the region's start, or end_clear) counts as busy in its block.
+  /// sync point (the region's start, or end_clear) up to the first, and its
+  /// work between the two, count as busy in its block and set the shares of
+  /// bin_block().
   template <int Dim, int Order>
   void build(const std::vector<ParticleWeights<Dim, Order>>& weights) {
     const std::size_t n = weights.size(), C = static_cast<std::size_t>(n_columns_);
     const int T = team_size(), t = thread_index();
     if (T == 1) prepare(n, 1);
     assert(order_.size() == n && counts_.size() >= static_cast<std::size_t>(T) * row_stride());
-    const IndexBlock mine = block(n);
+    const IndexBlock mine = bin_block(n);
     std::size_t* count = &counts_[static_cast<std::size_t>(t) * row_stride()];
     std::fill(count, count + C, std::size_t{0});
     StencilBounds bounds;  // a local: the stores to strip_of_ may not alias it
@@ -171,9 +175,9 @@ class StripSchedule {
     stencil_bounds_[static_cast<std::size_t>(t)] = bounds;
     calls_[static_cast<std::size_t>(t) * calls_stride] = 0;
     Account& account = accounts_[static_cast<std::size_t>(t)];
-    account.step.block_busy += seconds_now() - account.last_sync;
+    account.bin_busy = seconds_now() - account.last_sync;
     account.grid_updates = 0;
-    team_barrier(account, SyncPoint::binning);
+    const double binned = team_barrier(account, SyncPoint::binning);
     // Column c, thread t starts after all of columns < c and thread < t's part of c.
     std::size_t* cursor = &cursors_[static_cast<std::size_t>(t) * row_stride()];
     std::size_t start = 0;
@@ -193,6 +197,8 @@ class StripSchedule {
       ordered_ = true;
       ++n_builds_;
     }
+    account.bin_busy += seconds_now() - binned;
+    account.step.block_busy += account.bin_busy;
     account.last_sync = team_barrier(account, SyncPoint::ordering);
   }
 
@@ -287,15 +293,21 @@ class StripSchedule {
       accounts_[t].step.block_busy += seconds_now() - started;
   }
 
+  /// The calling thread's block of the weights and the binning (build()),
+  /// the particles whose weights it computes and bins: as block(), but with
+  /// shares of their own, from the time each thread took for them (the
+  /// weights, the counts and its part of the ordering, up to the build's
+  /// second barrier). One share for both loops left each with the other's
+  /// imbalance: a thread that was slower per particle in one and not in the
+  /// other made its partner wait at the build's barriers
+  /// (docs/performance_threads.md).
+  IndexBlock bin_block(std::size_t n) const { return share_block(n, thread_index(), team_size(), bin_start_); }
+
   /// The calling thread's block of a per-particle loop of n: its
   /// thread_block, or, once balance() or fix_shares() has set the shares for
   /// this team, [n·S_t, n·S_t+1) with S_t the shares of the threads before
-  /// it. The weights, the binning and the stress loop of a step use it.
-  IndexBlock block(std::size_t n) const {
-    const int T = team_size(), t = thread_index();
-    if (block_start_.size() != static_cast<std::size_t>(T) + 1) return thread_block(n, t, T);
-    return {block_edge(n, t, T), block_edge(n, t + 1, T)};
-  }
+  /// it. The stress loop of a step uses it.
+  IndexBlock block(std::size_t n) const { return share_block(n, thread_index(), team_size(), block_start_); }
 
   /// Timing of a step's region (the Stepper calls these). Before the region,
   /// on the calling thread: its start.
@@ -306,15 +318,16 @@ class StripSchedule {
     account.last_sync = seconds_now();
     account.step.wait(SyncPoint::region_start, account.last_sync - region_start_);
   }
-  /// After the clear before the build (a grid loop on clear_box, split as
-  /// the grid updates are), each thread: its time goes to the grid loops'
-  /// times, whose balance splits it, and not to the block's, which would
-  /// give a thread fewer particles for a larger share of the clear.
+  /// After the clear before the build (a grid loop on clear_box), each
+  /// thread: its time goes to the grid loops' times (ThreadTimes::grid) and
+  /// to the clear's balance, not to the block's, which would give a thread
+  /// fewer particles for a larger share of the clear.
   void end_clear() const {
     const auto t = static_cast<std::size_t>(thread_index());
     if (t >= accounts_.size()) return;  // a schedule not prepared for this team: nothing is timed
     const double now = seconds_now();
-    accounts_[t].step.grid += now - accounts_[t].last_sync;
+    accounts_[t].clear = now - accounts_[t].last_sync;
+    accounts_[t].step.grid += accounts_[t].clear;
     accounts_[t].last_sync = now;
   }
   /// The barrier that ends a grid update (update_grid, remapped_velocity_on_grid),
@@ -342,12 +355,13 @@ class StripSchedule {
     for (std::size_t t = 0; t < T; ++t) {
       accounts_[t].step.wait(SyncPoint::region_end, joined - accounts_[t].finished);
       accounts_[t].step.slab_particles = static_cast<double>(slab_size(static_cast<int>(t), threads));
-      accounts_[t].step.block_particles = static_cast<double>(block_size(static_cast<int>(t), threads));
+      accounts_[t].step.block_particles = static_cast<double>(block_size(static_cast<int>(t), threads, block_start_));
     }
     if (threads > 1 && !fixed_shares_) balance(threads);
     for (std::size_t t = 0; t < T; ++t) {
       accounts_[t].total += accounts_[t].step;
       accounts_[t].step = {};
+      accounts_[t].bin_busy = accounts_[t].clear = 0.0;
     }
   }
   /// Thread t's times since the last reset_times() (zero for a thread that never ran).
@@ -366,13 +380,17 @@ class StripSchedule {
     fixed_shares_ = !shares.empty();
     slab_start_.clear();
     block_start_.clear();
+    bin_start_.clear();
     slab_balance_.clear();
     block_balance_.clear();
+    bin_balance_.clear();
     column_start_.clear();
     grid_balance_.clear();
+    clear_start_.clear();
+    clear_balance_.clear();
     if (shares.empty()) return;
     starts_from_shares(shares, slab_start_);
-    block_start_ = slab_start_;
+    block_start_ = bin_start_ = slab_start_;
   }
 
   /// The fraction of the particles in each thread's slab at the last build,
@@ -398,17 +416,22 @@ class StripSchedule {
 
   /// The calling thread's share of the clear before the next build: the
   /// DOFs the stencils of the last build cover (all the scatters wrote), its
-  /// columns_of_thread() of them. All of the grid before the first build.
+  /// columns_of_thread() of them, with shares of the clear's own, from the
+  /// clear's times (end_clear). All of the grid before the first build.
+  /// (With the grid updates' shares, the clear inherited their imbalance the
+  /// other way round: an update costs more on a filled DOF, a clear the same
+  /// on every DOF, and one split of the two sums left a thread slower in the
+  /// clear by what it was faster in the updates: docs/performance_threads.md.)
   template <int Dim>
   DofBox<Dim> clear_box(const Grid<Dim>&) const {
-    return columns_of_thread(box<Dim>(box_));
+    return columns_of_thread(box<Dim>(box_), clear_start_);
   }
 
   /// The calling thread's columns (x-indices) of a box of DOFs: consecutive
-  /// blocks in thread order, whose shares follow the grid time per column
-  /// that each thread measured in the last steps (ThreadBalance on
-  /// ThreadTimes::grid), equal shares before this team has stepped or with
-  /// fix_shares(). Every column of a box holds the same DOFs, so a share of
+  /// blocks in thread order, whose shares follow the time per column of the
+  /// grid updates that each thread measured in the last steps (ThreadBalance
+  /// on ThreadTimes::grid less the clear's), equal shares before this team
+  /// has stepped or with fix_shares(). Every column of a box holds the same DOFs, so a share of
   /// the columns is that share of the DOFs. Any split gives the same doubles:
   /// a DOF's update reads and writes that DOF alone. (The columns were those
   /// under each thread's slab, whose DOFs its scatters had written: measured
@@ -418,10 +441,7 @@ class StripSchedule {
   /// the shallow water as over the deep.)
   template <int Dim>
   DofBox<Dim> columns_of_thread(const DofBox<Dim>& whole) const {
-    const int T = team_size(), t = thread_index();
-    const IndexBlock x = whole.range[axis];
-    const std::size_t n = x.end > x.begin ? x.end - x.begin : 0;
-    return whole.with_columns({x.begin + column_edge(n, t, T), x.begin + column_edge(n, t + 1, T)});
+    return columns_of_thread(whole, column_start_);
   }
 
   /// The k-th particle in strip order (k itself when not ordered).
@@ -484,17 +504,30 @@ class StripSchedule {
     return u;
   }
 
-  // Where thread t's columns of a box of n columns start (t = T: n).
-  std::size_t column_edge(std::size_t n, int t, int T) const {
-    if (t >= T) return n;
-    if (column_start_.size() != static_cast<std::size_t>(T) + 1) return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(T);
-    return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * column_start_[static_cast<std::size_t>(t)]));
+  // The calling thread's columns of a box with the cumulative shares `start` (columns_of_thread).
+  template <int Dim>
+  DofBox<Dim> columns_of_thread(const DofBox<Dim>& whole, const std::vector<double>& start) const {
+    const int T = team_size(), t = thread_index();
+    const IndexBlock x = whole.range[axis];
+    const std::size_t n = x.end > x.begin ? x.end - x.begin : 0;
+    return whole.with_columns({x.begin + column_edge(n, t, T, start), x.begin + column_edge(n, t + 1, T, start)});
   }
 
-  // Where block t of a loop of n starts (t = T: n).
-  std::size_t block_edge(std::size_t n, int t, int T) const {
+  // Where thread t's columns of a box of n columns start (t = T: n), with the cumulative shares `start`
+  // (equal shares before they are set for T).
+  static std::size_t column_edge(std::size_t n, int t, int T, const std::vector<double>& start) {
     if (t >= T) return n;
-    return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * block_start_[static_cast<std::size_t>(t)]));
+    if (start.size() != static_cast<std::size_t>(T) + 1) return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(T);
+    return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * start[static_cast<std::size_t>(t)]));
+  }
+
+  // Block t of T of a loop of n: [n·start[t], n·start[t+1]), thread_block's before the shares are set for T.
+  static IndexBlock share_block(std::size_t n, int t, int T, const std::vector<double>& start) {
+    if (start.size() != static_cast<std::size_t>(T) + 1) return thread_block(n, t, T);
+    const auto edge = [&](int u) {
+      return u >= T ? n : std::min(n, static_cast<std::size_t>(static_cast<double>(n) * start[static_cast<std::size_t>(u)]));
+    };
+    return {edge(t), edge(t + 1)};
   }
 
   // Slab t: strips [slab_begin_[t], slab_begin_[t+1]), the strip boundary
@@ -535,14 +568,24 @@ class StripSchedule {
     for (std::size_t t = 0; t < n_threads; ++t) {
       const auto u = static_cast<int>(t);
       slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, slab_size(u, T));
-      block_balance_.record(t, n_threads, accounts_[t].step.block_busy, block_size(u, T));
+      const double bin_busy = accounts_[t].bin_busy;
+      bin_balance_.record(t, n_threads, bin_busy, block_size(u, T, bin_start_));
+      block_balance_.record(t, n_threads, accounts_[t].step.block_busy - bin_busy, block_size(u, T, block_start_));
       const IndexBlock x = grid_columns_;  // the step's grid updates ran on these, split as column_edge says
       const std::size_t n_x = x.end > x.begin ? x.end - x.begin : 0;
-      grid_balance_.record(t, n_threads, accounts_[t].step.grid, column_edge(n_x, u + 1, T) - column_edge(n_x, u, T));
+      const double clear = accounts_[t].clear;
+      grid_balance_.record(t, n_threads, accounts_[t].step.grid - clear,
+                           column_edge(n_x, u + 1, T, column_start_) - column_edge(n_x, u, T, column_start_));
+      const IndexBlock cleared = previous_box_[axis];  // the box of the build before this step's: clear_box's
+      const std::size_t n_c = cleared.end > cleared.begin ? cleared.end - cleared.begin : 0;
+      clear_balance_.record(t, n_threads, clear,
+                            column_edge(n_c, u + 1, T, clear_start_) - column_edge(n_c, u, T, clear_start_));
     }
     slab_balance_.starts(slab_start_);
+    bin_balance_.starts(bin_start_);
     block_balance_.starts(block_start_);
     grid_balance_.starts(column_start_);
+    clear_balance_.starts(clear_start_);
   }
 
   // The particles in slab t of this build (0 when this team did not build it), and in block t of this step.
@@ -551,11 +594,8 @@ class StripSchedule {
     return column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t) + 1])] -
            column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t)])];
   }
-  std::size_t block_size(int t, int T) const {
-    const std::size_t n = order_.size();
-    const IndexBlock b = block_start_.size() == static_cast<std::size_t>(T) + 1
-                             ? IndexBlock{block_edge(n, t, T), block_edge(n, t + 1, T)}
-                             : thread_block(n, t, T);
+  std::size_t block_size(int t, int T, const std::vector<double>& start) const {
+    const IndexBlock b = share_block(order_.size(), t, T, start);
     return b.end - b.begin;
   }
 
@@ -579,6 +619,8 @@ class StripSchedule {
     double last_sync = 0.0;
     double finished = 0.0;
     int grid_updates = 0;  // since the last build: the first is steps 3–4, the second the remapped velocity
+    double bin_busy = 0.0;  // this step's in build(): the weights, the counts, its part of the ordering
+    double clear = 0.0;     // this step's clear (end_clear)
   };
 
   // The team's barrier (TeamBarrier), its wait added to the thread's account at `point`; returns when it left.
@@ -616,10 +658,14 @@ class StripSchedule {
   bool fixed_shares_ = false;
   std::vector<double> slab_start_;   // T+1 cumulative shares for the slabs of the next build (empty: thread_block's)
   std::vector<double> block_start_;  // T+1 cumulative shares for the blocks (empty: thread_block)
+  std::vector<double> bin_start_;    // the same for the build's blocks (bin_block)
   ThreadBalance slab_balance_;       // of the scatters, from their busy times
-  ThreadBalance block_balance_;      // of the weights, the binning and the stress loop
-  std::vector<double> column_start_; // T+1 cumulative shares of the grid loops' columns (empty: equal)
+  ThreadBalance block_balance_;      // of the stress loop
+  ThreadBalance bin_balance_;        // of the weights and the binning
+  std::vector<double> column_start_; // T+1 cumulative shares of the grid updates' columns (empty: equal)
   ThreadBalance grid_balance_;       // of the grid updates, from their times
+  std::vector<double> clear_start_;  // the same for the clear's (clear_box)
+  ThreadBalance clear_balance_;      // of the clear, from its times
   mutable std::vector<int> visits_;  // [thread · (n_strips_ + 1) + k]: the k-th strip a scatter of the thread visits
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: its progress in the last scatter (for_each_particle)
   std::unique_ptr<TeamBarrier> barrier_;                    // the step's barriers (a pointer: the schedule moves)

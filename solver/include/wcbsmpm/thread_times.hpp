@@ -36,8 +36,9 @@ inline constexpr std::array<const char*, n_sync_points> sync_point_names = {
 /// schedule and for the region's start and end, in all; `waiting_at`: the same per sync point (they add up to
 /// `waiting`); `grid`: in the grid loops (the clear before the build, the two grid updates up to their closing
 /// barriers), what the grid loops' balance reads; `slab_busy` and `block_busy`: working in the particle loops of
-/// its slab (the scatters, flag waits excluded) and of its block (weights and binning, stress), what the balance
-/// of the particle loops reads; `slab_particles` and `block_particles`: the particles in its slab and in its block,
+/// its slab (the scatters, flag waits excluded) and of its blocks (weights and binning, stress), what the balances
+/// of the particle loops read; `slab_particles` and `block_particles`: the particles in its slab and in its
+/// stress loop's block (the weights' and binning's has shares of its own, within a few per cent of it),
 /// summed over the steps (busy / particles is its time per particle, and its particles over all threads' its share
 /// of the loops).
 struct ThreadTimes {
