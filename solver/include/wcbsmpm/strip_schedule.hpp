@@ -355,7 +355,7 @@ class StripSchedule {
     for (std::size_t t = 0; t < T; ++t) {
       accounts_[t].step.wait(SyncPoint::region_end, joined - accounts_[t].finished);
       accounts_[t].step.slab_particles = static_cast<double>(slab_size(static_cast<int>(t), threads));
-      accounts_[t].step.block_particles = static_cast<double>(block_size(static_cast<int>(t), threads, block_start_));
+      accounts_[t].step.block_particles = static_cast<double>(share_size(order_.size(), static_cast<int>(t), threads, block_start_));
     }
     if (threads > 1 && !fixed_shares_) balance(threads);
     for (std::size_t t = 0; t < T; ++t) {
@@ -510,24 +510,22 @@ class StripSchedule {
     const int T = team_size(), t = thread_index();
     const IndexBlock x = whole.range[axis];
     const std::size_t n = x.end > x.begin ? x.end - x.begin : 0;
-    return whole.with_columns({x.begin + column_edge(n, t, T, start), x.begin + column_edge(n, t + 1, T, start)});
+    const IndexBlock mine = share_block(n, t, T, start);
+    return whole.with_columns({x.begin + mine.begin, x.begin + mine.end});
   }
 
-  // Where thread t's columns of a box of n columns start (t = T: n), with the cumulative shares `start`
-  // (equal shares before they are set for T).
-  static std::size_t column_edge(std::size_t n, int t, int T, const std::vector<double>& start) {
-    if (t >= T) return n;
-    if (start.size() != static_cast<std::size_t>(T) + 1) return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(T);
-    return std::min(n, static_cast<std::size_t>(static_cast<double>(n) * start[static_cast<std::size_t>(t)]));
-  }
-
-  // Block t of T of a loop of n: [n·start[t], n·start[t+1]), thread_block's before the shares are set for T.
+  // Block t of T of n items (particles of a loop, columns of a box) with the cumulative shares `start`:
+  // [n·start[t], n·start[t+1]), thread_block's before the shares are set for T.
   static IndexBlock share_block(std::size_t n, int t, int T, const std::vector<double>& start) {
     if (start.size() != static_cast<std::size_t>(T) + 1) return thread_block(n, t, T);
     const auto edge = [&](int u) {
       return u >= T ? n : std::min(n, static_cast<std::size_t>(static_cast<double>(n) * start[static_cast<std::size_t>(u)]));
     };
     return {edge(t), edge(t + 1)};
+  }
+  static std::size_t share_size(std::size_t n, int t, int T, const std::vector<double>& start) {
+    const IndexBlock b = share_block(n, t, T, start);
+    return b.end - b.begin;
   }
 
   // Slab t: strips [slab_begin_[t], slab_begin_[t+1]), the strip boundary
@@ -569,17 +567,16 @@ class StripSchedule {
       const auto u = static_cast<int>(t);
       slab_balance_.record(t, n_threads, accounts_[t].step.slab_busy, slab_size(u, T));
       const double bin_busy = accounts_[t].bin_busy;
-      bin_balance_.record(t, n_threads, bin_busy, block_size(u, T, bin_start_));
-      block_balance_.record(t, n_threads, accounts_[t].step.block_busy - bin_busy, block_size(u, T, block_start_));
-      const IndexBlock x = grid_columns_;  // the step's grid updates ran on these, split as column_edge says
+      const std::size_t n = order_.size();
+      bin_balance_.record(t, n_threads, bin_busy, share_size(n, u, T, bin_start_));
+      block_balance_.record(t, n_threads, accounts_[t].step.block_busy - bin_busy, share_size(n, u, T, block_start_));
+      const IndexBlock x = grid_columns_;  // the step's grid updates ran on these, split by column_start_
       const std::size_t n_x = x.end > x.begin ? x.end - x.begin : 0;
       const double clear = accounts_[t].clear;
-      grid_balance_.record(t, n_threads, accounts_[t].step.grid - clear,
-                           column_edge(n_x, u + 1, T, column_start_) - column_edge(n_x, u, T, column_start_));
+      grid_balance_.record(t, n_threads, accounts_[t].step.grid - clear, share_size(n_x, u, T, column_start_));
       const IndexBlock cleared = previous_box_[axis];  // the box of the build before this step's: clear_box's
       const std::size_t n_c = cleared.end > cleared.begin ? cleared.end - cleared.begin : 0;
-      clear_balance_.record(t, n_threads, clear,
-                            column_edge(n_c, u + 1, T, clear_start_) - column_edge(n_c, u, T, clear_start_));
+      clear_balance_.record(t, n_threads, clear, share_size(n_c, u, T, clear_start_));
     }
     slab_balance_.starts(slab_start_);
     bin_balance_.starts(bin_start_);
@@ -588,15 +585,11 @@ class StripSchedule {
     clear_balance_.starts(clear_start_);
   }
 
-  // The particles in slab t of this build (0 when this team did not build it), and in block t of this step.
+  // The particles in slab t of this build (0 when this team did not build it).
   std::size_t slab_size(int t, int T) const {
     if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) return 0;
     return column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t) + 1])] -
            column_offsets_[static_cast<std::size_t>(slab_begin_[static_cast<std::size_t>(t)])];
-  }
-  std::size_t block_size(int t, int T, const std::vector<double>& start) const {
-    const IndexBlock b = share_block(order_.size(), t, T, start);
-    return b.end - b.begin;
   }
 
   static void starts_from_shares(const std::vector<double>& shares, std::vector<double>& start) {
