@@ -113,7 +113,8 @@ TEST(FusedPasses, EqualTheSeparateKernelsBitForBitIn3D) {
 }
 
 // Steps the dam break n_steps times on `threads` threads with the particle loops split by the fixed `shares`
-// (StripSchedule::fix_shares: slabs of strips and blocks of particles), and beside it on one thread; returns the
+// (StripSchedule::fix_shares: slabs of strips, blocks of particles, and the same fractions of the columns of the
+// clear and of the grid updates), and beside it on one thread; returns the
 // number of particle fields and DOF records that differ in any bit. `first_share` is the fraction of the
 // particles in thread 0's slab at the last step: the split asked for, within a strip.
 template <int Dim, int Order>

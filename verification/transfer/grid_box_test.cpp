@@ -127,5 +127,56 @@ TYPED_TEST(GridBox, EveryTeamsClearZeroesEveryDofOfTheBox) {
   }
 }
 
+// Fixed shares (StripSchedule::fix_shares) split the grid loops' columns too: on a team of T threads after a build,
+// each thread's clear_box and grid_box hold a run of the whole box's columns, in thread order, with no gap and no
+// overlap, thread t's run n·S_t (S_t: the shares before it, cumulated; rounded down at each edge) columns long, the
+// other axes whole. Shares of 0 give empty runs, which the balance never sets. The clear on each team then zeroes
+// every DOF of the box (as in the test above), so no DOF is left to a thread that has none.
+TYPED_TEST(GridBox, FixedSharesSplitTheClearAndTheGridUpdatesColumnsAsAsked) {
+  constexpr int Dim = TypeParam::dim, Order = TypeParam::order;
+  GridLoops<Dim, Order> loops;
+  Grid<Dim>& grid = loops.grid;
+  loops.transfer(block(grid, 2), true);
+  loops.transfer(block(grid, 4), true);  // grid_box: the hull of this build's box and the last one's
+  const std::vector<std::vector<double>> splits = {{0.0, 1.0}, {0.7, 0.3}, {0.2, 0.0, 0.8}, {0.5, 0.25, 0.25}};
+  for (const auto& shares : splits) {
+    const int threads = static_cast<int>(shares.size());
+    SCOPED_TRACE(testing::Message() << threads << " threads, thread 0's share " << shares[0]);
+    loops.schedule.fix_shares(shares);
+    for (const bool clear : {true, false}) {
+      SCOPED_TRACE(clear ? "clear_box" : "grid_box");
+      const auto box_of = [&] { return clear ? loops.schedule.clear_box(grid) : loops.schedule.grid_box(grid); };
+      const DofBox<Dim> whole = box_of();  // outside a region: the whole box
+      std::vector<DofBox<Dim>> mine(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+      mine[static_cast<std::size_t>(thread_index())] = box_of();
+      const IndexBlock x = whole.range[0];
+      const double n = static_cast<double>(x.end - x.begin);
+      double start = 0.0;
+      std::size_t expected_begin = x.begin;
+      for (int t = 0; t < threads; ++t) {
+        const IndexBlock got = mine[static_cast<std::size_t>(t)].range[0];
+        start += shares[static_cast<std::size_t>(t)];
+        const std::size_t expected_end = t + 1 == threads ? x.end : x.begin + static_cast<std::size_t>(n * start);
+        EXPECT_EQ(got.begin, expected_begin) << "thread " << t;
+        EXPECT_EQ(got.end, expected_end) << "thread " << t;
+        for (int a = 1; a < Dim; ++a) {
+          EXPECT_EQ(mine[static_cast<std::size_t>(t)].range[static_cast<std::size_t>(a)].begin, whole.range[static_cast<std::size_t>(a)].begin);
+          EXPECT_EQ(mine[static_cast<std::size_t>(t)].range[static_cast<std::size_t>(a)].end, whole.range[static_cast<std::size_t>(a)].end);
+        }
+        expected_begin = expected_end;
+      }
+      if (!clear) continue;
+      for (DofIndex I = 0; I < grid.n_dofs(); ++I) grid.sums_I[I].setConstant(1.0);
+#pragma omp parallel num_threads(threads)
+      grid.clear(loops.schedule.clear_box(grid));
+      long left = 0;
+      grid.for_each_dof(whole, [&](DofIndex I) { left += !grid.sums_I[I].isZero(0.0); });
+      EXPECT_EQ(left, 0);
+    }
+  }
+  loops.schedule.fix_shares({});
+}
+
 }  // namespace
 }  // namespace wcbsmpm::verification

@@ -110,8 +110,9 @@ class Stepper {
     schedule_.reset_times();
     step_seconds_ = 0.0;
   }
-  /// The particle loops' split among the threads (StripSchedule::fix_shares):
-  /// fixed shares, or the balance back with an empty list. Results do not change.
+  /// The particle loops' split among the threads, and the grid loops' by the
+  /// same fractions of their columns (StripSchedule::fix_shares): fixed
+  /// shares, or the balance back with an empty list. Results do not change.
   void fix_thread_shares(const std::vector<double>& shares) { schedule_.fix_shares(shares); }
   /// Each thread's fraction of the particles in its slab at the last step.
   std::vector<double> thread_shares() const { return schedule_.slab_shares(); }

@@ -373,9 +373,10 @@ class StripSchedule {
   }
 
   /// Set the shares of the particles each thread takes (one per thread,
-  /// summing to 1; zero allowed: an empty slab and block) and keep them: the
-  /// balance stops. An empty list gives the balance back, from equal shares.
-  /// Whatever the shares, the results are the same, bit for bit.
+  /// summing to 1; zero allowed: an empty slab and block), and the same
+  /// fractions of the grid loops' columns (the updates' and the clear's), and
+  /// keep them: the balance stops. An empty list gives the balance back, from
+  /// equal shares. Whatever the shares, the results are the same, bit for bit.
   void fix_shares(const std::vector<double>& shares) {
     fixed_shares_ = !shares.empty();
     slab_start_.clear();
@@ -390,7 +391,7 @@ class StripSchedule {
     clear_balance_.clear();
     if (shares.empty()) return;
     starts_from_shares(shares, slab_start_);
-    block_start_ = bin_start_ = slab_start_;
+    block_start_ = bin_start_ = column_start_ = clear_start_ = slab_start_;
   }
 
   /// The fraction of the particles in each thread's slab at the last build,
