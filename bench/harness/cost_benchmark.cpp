@@ -279,8 +279,10 @@ std::string wait_policy() {
 }
 
 std::string conditions_header(const BenchConditions& c) {
-  return fmt::format("# git {}; machine: {}\n# load average (1, 5, 15 min) before: {}; after: {}\n# threads wait: {}\n",
-                     c.git_hash, c.machine, c.load_before, c.load_after, wait_policy());
+  return fmt::format("# git {}; machine: {}\n# load average (1, 5, 15 min) before: {}; after: {}\n# threads wait: {}\n"
+                     "# a cache line from core to core (one way) before: {}; after: {}\n",
+                     c.git_hash, c.machine, c.load_before, c.load_after, wait_policy(), c.core_to_core_before,
+                     c.core_to_core_after);
 }
 
 }  // namespace

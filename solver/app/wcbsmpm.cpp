@@ -1,6 +1,7 @@
 // The wcbsmpm command line: run a case, time the solver (bench/'s harness), list the case keys. No physics here.
 #include "wcbsmpm/case_config.hpp"
 #include "wcbsmpm/checkpoint.hpp"
+#include "wcbsmpm/core_to_core.hpp"
 #include "wcbsmpm/cost_benchmark.hpp"
 #include "wcbsmpm/output.hpp"
 #include "wcbsmpm/log.hpp"
@@ -93,7 +94,9 @@ int main(int argc, char** argv) {
       "  count, then window k+1), so the rows compared are timed over the same seconds of the machine.\n"
       "  3D is one cell thick with 2x2x2 particles per cell (the paper's set-up), 2D has 2x2. Writes\n"
       "  DIR/bench.csv: '#' lines (git hash, cores and CPU model, load average before and after,\n"
-      "  OMP_WAIT_POLICY and GOMP_SPINCOUNT), then one row per (dim, order, cell, threads):\n"
+      "  OMP_WAIT_POLICY and GOMP_SPINCOUNT, and before and after the one-way time of a cache line\n"
+      "  between the first two CPUs, which the split rows depend on: on a VM it can change by 3x within\n"
+      "  the hour), then one row per (dim, order, cell, threads):\n"
       "  dim,order,cell,n_particles,n_dofs,threads,steps\n"
       "  (timed),ms_per_step (median of the windows),ms_per_step_mean,ms_first_window,ms_last_window,\n"
       "  ns_per_particle_step,rss_start_mib,rss_end_mib (the process's, with every thread count's\n"
@@ -233,9 +236,10 @@ int main(int argc, char** argv) {
       const auto run_study = [&](const char* csv_name, auto study, auto csv, auto text,
                                  const std::vector<CostFile>& more) {
         wcbsmpm::BenchConditions conditions{WCBSMPM_GIT_HASH, wcbsmpm::machine_description(),
-                                            wcbsmpm::load_average(), ""};
+                                            wcbsmpm::load_average(), "", wcbsmpm::core_to_core_description(), ""};
         const auto rows = study(bench_options, log_info);
         conditions.load_after = wcbsmpm::load_average();
+        conditions.core_to_core_after = wcbsmpm::core_to_core_description();
         std::filesystem::create_directories(out);
         wcbsmpm::write_file_atomically(out / csv_name, csv(rows, conditions));
         if constexpr (std::is_same_v<std::decay_t<decltype(rows)>, std::vector<wcbsmpm::CostRow>>)

@@ -1,6 +1,7 @@
 // `wcbsmpm bench`'s set-up, not its timings (performance is never asserted in tests): the scaled case of
 // the scaling study, the states of the thread counts timed in turn, the layout of bench.csv and of the
 // printed table, and where the verb finds its cases.
+#include "wcbsmpm/core_to_core.hpp"
 #include "wcbsmpm/cost_benchmark.hpp"
 #include "wcbsmpm/independent_runs.hpp"
 #include "wcbsmpm/setup.hpp"
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -144,7 +146,7 @@ wcbsmpm::CostRow row(int threads, double ms, std::uint64_t checksum) {
 
 TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
   const std::string csv =
-      wcbsmpm::cost_table_csv({row(1, 4.0, 7), row(2, 2.0, 7)}, {"abc", "2 cores", "", ""});
+      wcbsmpm::cost_table_csv({row(1, 4.0, 7), row(2, 2.0, 7)}, {"abc", "2 cores", "", "", "", ""});
   const std::string columns =
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
       "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,"
@@ -152,6 +154,46 @@ TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
   EXPECT_NE(csv.find("\n" + columns), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,1,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
+}
+
+/// The '#' lines say how fast a cache line went from core to core before and after the study (what the split
+/// rows depend on and the independent runs do not: docs/performance_threads.md).
+TEST(BenchCsv, GivesTheCoreToCoreTimeBeforeAndAfterTheStudy) {
+  const std::string csv = wcbsmpm::cost_table_csv(
+      {row(1, 4.0, 7)}, {"abc", "2 cores", "", "", "61.0 ns (CPUs 0 and 1)", "190.5 ns (CPUs 0 and 1)"});
+  EXPECT_NE(csv.find("\n# a cache line from core to core (one way) before: 61.0 ns (CPUs 0 and 1); after: 190.5 ns "
+                     "(CPUs 0 and 1)\n"),
+            std::string::npos)
+      << csv;
+}
+
+/// With two CPUs the line's trip is measured: finite and positive (no bound on its size: on a loaded machine a
+/// trip waits for the other thread to be scheduled). A thread confined to one CPU cannot pin two threads to two:
+/// NaN, and the '#' line says so, rather than a number that times the scheduler.
+TEST(CoreToCore, IsMeasuredBetweenTwoCpusAndNotOnOne) {
+  cpu_set_t all;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(all), &all), 0);
+  if (CPU_COUNT(&all) >= 2) {
+    const double ns = wcbsmpm::core_to_core_ns(200, 3);
+    EXPECT_TRUE(std::isfinite(ns));
+    EXPECT_GT(ns, 0.0);
+    EXPECT_EQ(wcbsmpm::core_to_core_description().find("not measured"), std::string::npos);
+  }
+  double on_one = 0.0;
+  std::string description;
+  std::thread confined([&] {
+    int cpu = 0;
+    while (!CPU_ISSET(cpu, &all)) ++cpu;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    if (sched_setaffinity(0, sizeof(one), &one) != 0) return;  // this thread only; its children inherit it
+    on_one = wcbsmpm::core_to_core_ns(200, 3);
+    description = wcbsmpm::core_to_core_description();
+  });
+  confined.join();
+  EXPECT_TRUE(std::isnan(on_one));
+  EXPECT_EQ(description.rfind("not measured", 0), 0u) << description;
 }
 
 TEST(BenchTable, ShowsTheSpeedUpOverOneThreadOnlyWithSeveralThreadCounts) {
@@ -232,7 +274,7 @@ TEST(BenchWaits, ItemiseEachThreadsWaitBySyncPointAddingUpToItsTotal) {
     EXPECT_NEAR(largest, r.wait_fraction_max, 1e-12 * r.wait_fraction_max + 1e-15);
     EXPECT_NEAR(sum / r.threads, r.wait_fraction_mean, 1e-12 * r.wait_fraction_mean + 1e-15);
   }
-  const std::string csv = wcbsmpm::cost_waits_csv(rows, {"abc", "2 cores", "", ""});
+  const std::string csv = wcbsmpm::cost_waits_csv(rows, {"abc", "2 cores", "", "", "", ""});
   const std::string columns = "dim,order,cell,threads,thread,sync_point,wait_fraction,us_per_step\n";
   const auto data = csv.find(columns);
   ASSERT_NE(data, std::string::npos) << csv;
@@ -277,7 +319,7 @@ TEST(BenchThreads, ShareTheParticlesAmongTheThreadsAndAccountForTheirTime) {
     EXPECT_NEAR(slab, 1.0, 1e-12);  // shares of exact particle counts: 1 to rounding
     EXPECT_NEAR(block, 1.0, 1e-12);
   }
-  const std::string csv = wcbsmpm::cost_threads_csv(rows, {"abc", "2 cores", "", ""});
+  const std::string csv = wcbsmpm::cost_threads_csv(rows, {"abc", "2 cores", "", "", "", ""});
   const std::string columns =
       "dim,order,cell,threads,thread,slab_share,block_share,slab_busy_fraction,block_busy_fraction,grid_fraction,"
       "wait_fraction,slab_ns_per_particle,block_ns_per_particle\n";
@@ -348,7 +390,7 @@ TEST(BenchIndependentRuns, OnlyAgainstAOneThreadRowAndOnlyWhenAsked) {
   EXPECT_EQ(measured[0].independent_speedup, 1.0);
   EXPECT_TRUE(std::isfinite(measured[1].independent_speedup));
   EXPECT_GT(measured[1].independent_speedup, 0.0);
-  const std::string csv = wcbsmpm::cost_table_csv(measured, {"abc", "2 cores", "", ""});
+  const std::string csv = wcbsmpm::cost_table_csv(measured, {"abc", "2 cores", "", "", "", ""});
   EXPECT_NE(csv.find(",ok,,,1.0000\n"), std::string::npos) << csv;
   o.independent_runs = false;
   for (const auto& r : wcbsmpm::run_cost_benchmark(o, [](const std::string&) {})) EXPECT_TRUE(std::isnan(r.independent_speedup));
@@ -357,7 +399,7 @@ TEST(BenchIndependentRuns, OnlyAgainstAOneThreadRowAndOnlyWhenAsked) {
   const auto alone = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
   ASSERT_EQ(alone.size(), 1u);
   EXPECT_TRUE(std::isnan(alone[0].independent_speedup));
-  EXPECT_NE(wcbsmpm::cost_table_csv(alone, {"abc", "2 cores", "", ""}).find(",ok,,,\n"), std::string::npos);
+  EXPECT_NE(wcbsmpm::cost_table_csv(alone, {"abc", "2 cores", "", "", "", ""}).find(",ok,,,\n"), std::string::npos);
   o.threads = {1};
   EXPECT_TRUE(std::isnan(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).at(0).independent_speedup));
 }
@@ -391,7 +433,7 @@ TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
   o.end_time_s = 1.0;  // 500 steps at 2e-3 s, 450 after the warm-up of 50: far past the blow-up
   const auto failed = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
   ASSERT_EQ(failed.size(), 4u);
-  const std::string csv = wcbsmpm::cost_table_csv(failed, {"abc", "2 cores", "", ""});
+  const std::string csv = wcbsmpm::cost_table_csv(failed, {"abc", "2 cores", "", "", "", ""});
   for (const auto& r : failed) {
     SCOPED_TRACE(testing::Message() << "q = " << r.order << ", " << r.threads << " threads");
     EXPECT_FALSE(r.failure.empty());
@@ -412,7 +454,7 @@ TEST(BenchTable1, AFailedRunKeepsItsRowAndTheStudyGoesOn) {
     EXPECT_TRUE(r.failure.empty()) << r.failure;
     EXPECT_EQ(r.steps, 54);
   }
-  EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", ""}).find(",ok,,,"), std::string::npos);
+  EXPECT_NE(wcbsmpm::cost_table_csv(ok, {"abc", "2 cores", "", "", "", ""}).find(",ok,,,"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

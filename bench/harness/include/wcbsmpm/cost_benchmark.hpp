@@ -121,6 +121,8 @@ struct BenchConditions {
   std::string machine;            ///< "N cores (CPU model)"
   std::string load_before;        ///< the three load averages of /proc/loadavg
   std::string load_after;
+  std::string core_to_core_before;  ///< core_to_core_description() before and after the study
+  std::string core_to_core_after;
 };
 
 /// nproc and the CPU model of /proc/cpuinfo, e.g. "2 cores (AMD EPYC)".
