@@ -432,8 +432,9 @@ class StripSchedule {
   /// blocks in thread order, whose shares follow the time per column of the
   /// grid updates that each thread measured in the last steps (ThreadBalance
   /// on ThreadTimes::grid less the clear's), equal shares before this team
-  /// has stepped or with fix_shares(). Every column of a box holds the same DOFs, so a share of
-  /// the columns is that share of the DOFs. Any split gives the same doubles:
+  /// has stepped, fix_shares()'s fractions when fixed. Every column of a box
+  /// holds the same DOFs, so a share of the columns is that share of the
+  /// DOFs. Any split gives the same doubles:
   /// a DOF's update reads and writes that DOF alone. (The columns were those
   /// under each thread's slab, whose DOFs its scatters had written: measured
   /// in 3D at Δ = 0.01 m, thread 0 then waited 2–3 % of the step at each of
