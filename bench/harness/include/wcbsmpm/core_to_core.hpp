@@ -1,7 +1,7 @@
 // How long a cache line takes to pass from one core to another: the cost of every line the threads of a split
 // step hand each other (a barrier's count and generation, the DOFs at a slab edge, a grid record one thread
-// updates and the other reads). On this VM it was 50-65 ns in some hours and 185-230 ns in others, and the
-// two-thread 2D step followed it (docs/performance_threads.md); independent runs, which share no line, did not.
+// updates and the other reads). On a VM it can change about threefold within the hour, and the two-thread step
+// follows it; independent runs, which share no line, do not (docs/performance_threads.md).
 // bench.csv's '#' lines give it before and after the study, so that a reader can tell which hours a table is of.
 #pragma once
 
