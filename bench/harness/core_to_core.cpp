@@ -20,9 +20,9 @@
 namespace wcbsmpm {
 namespace {
 
+#ifdef __linux__
 constexpr std::chrono::milliseconds budget{25};  // of a round
 
-#ifdef __linux__
 // The first two CPUs of the calling thread's affinity mask, or {-1, -1}.
 std::pair<int, int> first_two_cpus() {
   cpu_set_t set;
@@ -40,14 +40,11 @@ bool pin_to(int cpu) {
   CPU_SET(cpu, &set);
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
-#endif
 
-}  // namespace
+const double none = std::numeric_limits<double>::quiet_NaN();
 
-double core_to_core_ns(int round_trips, int rounds) {
-  const double none = std::numeric_limits<double>::quiet_NaN();
-#ifdef __linux__
-  const auto [a, b] = first_two_cpus();
+// core_to_core_ns() between CPUs a and b (a < 0: none).
+double one_way_ns(int a, int b, int round_trips, int rounds) {
   if (a < 0 || round_trips < 1 || rounds < 1) return none;
   std::vector<double> one_way;
   for (int r = 0; r < rounds; ++r) {
@@ -95,21 +92,30 @@ double core_to_core_ns(int round_trips, int rounds) {
   }
   std::nth_element(one_way.begin(), one_way.begin() + rounds / 2, one_way.end());
   return one_way[static_cast<std::size_t>(rounds / 2)];
+}
+#endif
+
+}  // namespace
+
+double core_to_core_ns(int round_trips, int rounds) {
+#ifdef __linux__
+  const auto [a, b] = first_two_cpus();
+  return one_way_ns(a, b, round_trips, rounds);
 #else
   (void)round_trips;
   (void)rounds;
-  return none;
+  return std::numeric_limits<double>::quiet_NaN();
 #endif
 }
 
 std::string core_to_core_description() {
-  const double ns = core_to_core_ns();
-  if (std::isnan(ns)) return "not measured (fewer than two CPUs, or threads not pinnable)";
+  const std::string not_measured = "not measured (fewer than two CPUs, or threads not pinnable)";
 #ifdef __linux__
   const auto [a, b] = first_two_cpus();
-  return fmt::format("{:.1f} ns (CPUs {} and {})", ns, a, b);
+  const double ns = one_way_ns(a, b, core_to_core_round_trips, core_to_core_rounds);
+  return std::isnan(ns) ? not_measured : fmt::format("{:.1f} ns (CPUs {} and {})", ns, a, b);
 #else
-  return fmt::format("{:.1f} ns", ns);
+  return not_measured;
 #endif
 }
 

@@ -156,6 +156,16 @@ TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
 }
 
+/// The first CPU of `all` alone.
+cpu_set_t first_cpu_of(const cpu_set_t& all) {
+  int cpu = 0;
+  while (!CPU_ISSET(cpu, &all)) ++cpu;
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  return one;
+}
+
 /// The '#' lines say how fast a cache line went from core to core before and after the study (what the split
 /// rows depend on and the independent runs do not: docs/performance_threads.md).
 TEST(BenchCsv, GivesTheCoreToCoreTimeBeforeAndAfterTheStudy) {
@@ -182,11 +192,7 @@ TEST(CoreToCore, IsMeasuredBetweenTwoCpusAndNotOnOne) {
   double on_one = 0.0;
   std::string description;
   std::thread confined([&] {
-    int cpu = 0;
-    while (!CPU_ISSET(cpu, &all)) ++cpu;
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpu, &one);
+    const cpu_set_t one = first_cpu_of(all);
     if (sched_setaffinity(0, sizeof(one), &one) != 0) return;  // this thread only; its children inherit it
     on_one = wcbsmpm::core_to_core_ns(200, 3);
     description = wcbsmpm::core_to_core_description();
@@ -364,11 +370,7 @@ wcbsmpm::CostBenchmarkOptions short_study_for_independent_runs() {
 TEST(BenchIndependentRuns, TwoRunsSharingOneCpuReachWhatOneThreadDoes) {
   cpu_set_t all;
   ASSERT_EQ(sched_getaffinity(0, sizeof(all), &all), 0);
-  int cpu = 0;
-  while (!CPU_ISSET(cpu, &all)) ++cpu;
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(cpu, &one);
+  const cpu_set_t one = first_cpu_of(all);
   ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
   const auto rows = wcbsmpm::run_cost_benchmark(short_study_for_independent_runs(), [](const std::string&) {});
   sched_setaffinity(0, sizeof(all), &all);

@@ -13,9 +13,11 @@ namespace wcbsmpm {
 /// affinity mask: two threads, each pinned to one of them, take turns to write a counter the other waits for;
 /// the median over `rounds` of the mean over `round_trips` round trips, halved. NaN with fewer than two CPUs
 /// or where threads cannot be pinned (not Linux).
-double core_to_core_ns(int round_trips = 20000, int rounds = 5);
+inline constexpr int core_to_core_round_trips = 20000, core_to_core_rounds = 5;
+double core_to_core_ns(int round_trips = core_to_core_round_trips, int rounds = core_to_core_rounds);
 
-/// The same as text for bench.csv's '#' lines: "61.2 ns (CPUs 0 and 1)", or "not measured (one CPU)".
+/// The same (default rounds) as text for bench.csv's '#' lines: "61.2 ns (CPUs 0 and 1)", or "not measured
+/// (fewer than two CPUs, or threads not pinnable)".
 std::string core_to_core_description();
 
 }  // namespace wcbsmpm
