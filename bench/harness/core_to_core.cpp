@@ -51,7 +51,14 @@ double one_way_ns(int a, int b, int round_trips, int rounds) {
     // Odd values are written by the first thread, even ones by the second: each waits for the other's. A round
     // stops after `budget` (checked between round trips), so that on a machine whose CPUs are taken, where a
     // trip can wait for a time slice, the measurement stays short.
-    alignas(64) std::atomic<long> line{0};
+    // The line on a cache line of its own: the flags and counters beside it on the stack, written by one of
+    // the threads, would add their own transfers to each trip (measured: 290-330 ns a trip where a lone line took
+    // 160-190 ns in the same minutes).
+    struct alignas(64) Line {
+      std::atomic<long> value{0};
+    };
+    static_assert(sizeof(Line) == 64);
+    Line line;
     std::atomic<bool> pinned_a{true}, pinned_b{true}, stop{false};
     std::atomic<int> ready{0};  // both pinned and running before the clock starts
     const auto wait_for_both = [&] {
@@ -66,23 +73,25 @@ double one_way_ns(int a, int b, int round_trips, int rounds) {
       pinned_b = pin_to(b);
       wait_for_both();
       for (long v = 2; v <= last; v += 2) {
-        while (line.load(std::memory_order_acquire) != v - 1)
+        while (line.value.load(std::memory_order_acquire) != v - 1)
           if (stop.load(std::memory_order_relaxed)) return;
-        line.store(v, std::memory_order_release);
+        line.value.store(v, std::memory_order_release);
       }
     });
     std::thread first([&] {
       pinned_a = pin_to(a);
       wait_for_both();
       const auto start = std::chrono::steady_clock::now();
+      long done = 0;  // a local, in a register: not on the stack beside the line
       for (long v = 1; v < last; v += 2) {
-        line.store(v, std::memory_order_release);
-        while (line.load(std::memory_order_acquire) != v + 1) {
+        line.value.store(v, std::memory_order_release);
+        while (line.value.load(std::memory_order_acquire) != v + 1) {
         }
-        ++trips;  // a clock read every 64 trips: about 0.5 ns a trip
-        if (trips % 64 == 0 && std::chrono::steady_clock::now() - start > budget) break;
+        ++done;  // a clock read every 64 trips: about 0.5 ns a trip
+        if (done % 64 == 0 && std::chrono::steady_clock::now() - start > budget) break;
       }
       seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      trips = done;
       stop = true;
     });
     first.join();
