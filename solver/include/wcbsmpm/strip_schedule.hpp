@@ -530,10 +530,10 @@ class StripSchedule {
     return b.end - b.begin;
   }
 
-  // Slab t: strips [slab_begin_[t], slab_begin_[t+1]), the strip boundary
+  // Slab t: columns [slab_begin_[t], slab_begin_[t+1]), the column edge
   // nearest to where thread t's share of the particles starts (thread_block's
   // start before any balance). A boundary stays where it was while it is
-  // within `hysteresis` of the particles as near as the nearest: a strip that
+  // within `hysteresis` of the particles as near as the nearest: a column that
   // changes thread takes its particles' data to the other core's cache, and
   // noise in the times would move it back and forth.
   void split_among(int T) {
@@ -605,7 +605,11 @@ class StripSchedule {
   static constexpr int axis = 0;
   static constexpr std::size_t calls_stride = 8;  // one cache line per thread's counter
   static constexpr std::uint64_t part_codes = 2048;  // a strip's progress codes per scatter: threads' parts + 1
-  static constexpr double hysteresis = 0.02;      // of the particles, before a slab boundary moves
+  // Of the particles, before a slab boundary moves: under a third of a column (a sixtieth of the particles in 2D at
+  // Δ = 0.01 m), so that a boundary follows its target to the nearest column. 0.02 held it up to 1.2 columns off,
+  // and the thread with the larger slab kept 4 % more scatter time than its partner, which waited for it at the
+  // scatters' barriers (docs/performance_threads.md).
+  static constexpr double hysteresis = 0.005;
 
   // One thread's times, on a cache line of its own: this step's, the totals, and its last sync point and end.
   struct alignas(64) Account {
