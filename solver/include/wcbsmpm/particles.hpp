@@ -61,30 +61,55 @@ struct Particles {
       matrices.reserve(n);
       indices.reserve(n);
     }
+    /// n entries each, for gather_round.
+    void resize(std::size_t n) {
+      vectors.resize(n);
+      scalars.resize(n);
+      matrices.resize(n);
+      indices.resize(n);
+    }
   };
 
   /// Reorder: the particle now at index k is the one that was at order[k]
   /// (order: a permutation of 0..n-1). Every field moves with it; each field
   /// swaps its storage with a spare of `buffers`.
   void sort_by(const std::vector<std::size_t>& order, SortBuffers& buffers) {
-    permute(x_p, order, buffers.vectors);
-    permute(X_p, order, buffers.vectors);
-    permute(v_p, order, buffers.vectors);
-    permute(m_p, order, buffers.scalars);
-    permute(rho_p, order, buffers.scalars);
-    permute(V_p, order, buffers.scalars);
-    permute(pressure_p, order, buffers.scalars);
-    permute(sigma_p, order, buffers.matrices);
-    permute(half_size_p, order, buffers.vectors);
-    permute(id_p, order, buffers.indices);
+    buffers.resize(order.size());
+    for (int round = 0; round < sort_rounds; ++round) {
+      gather_round(round, order, buffers, 0, order.size());
+      take_round(round, buffers);
+    }
+  }
+
+  /// sort_by in rounds, for a team of threads: each round moves one field
+  /// into each spare of `buffers` (sized by SortBuffers::resize). In a
+  /// round, the threads gather disjoint ranges [begin, end) of the new
+  /// indices, spare[k] = field[order[k]], and then, once every range is
+  /// gathered, one thread swaps the round's fields with their spares
+  /// (take_round). The same result as sort_by, whatever the ranges.
+  static constexpr int sort_rounds = 4;
+  void gather_round(int round, const std::vector<std::size_t>& order, SortBuffers& buffers, std::size_t begin,
+                    std::size_t end) {
+    for_each_field_of_round(round, buffers, [&](const auto& field, auto& spare) {
+      for (std::size_t k = begin; k < end; ++k) spare[k] = field[order[k]];
+    });
+  }
+  void take_round(int round, SortBuffers& buffers) {
+    for_each_field_of_round(round, buffers, [](auto& field, auto& spare) { field.swap(spare); });
   }
 
  private:
-  template <class T>
-  static void permute(std::vector<T>& field, const std::vector<std::size_t>& order, std::vector<T>& spare) {
-    spare.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) spare[k] = field[order[k]];
-    field.swap(spare);
+  // The fields of sort round r with their spares: one field per spare in a round (the spare of one round
+  // holds, after its swap, the old field, and serves the next).
+  template <class F>
+  void for_each_field_of_round(int round, SortBuffers& b, F&& f) {
+    switch (round) {
+      case 0: f(x_p, b.vectors), f(m_p, b.scalars), f(sigma_p, b.matrices), f(id_p, b.indices); break;
+      case 1: f(X_p, b.vectors), f(rho_p, b.scalars); break;
+      case 2: f(v_p, b.vectors), f(V_p, b.scalars); break;
+      case 3: f(half_size_p, b.vectors), f(pressure_p, b.scalars); break;
+      default: break;
+    }
   }
 };
 

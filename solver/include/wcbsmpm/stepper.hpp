@@ -131,12 +131,20 @@ class Stepper {
 
   // One thread, after every thread has finished a step's kernels: the threads' times, the failure, the sort.
   void finish_step(int threads) {
+    close_step(threads);
+    if (sort_due() && !failure_.failed) sort_particles();
+    count_step();
+  }
+  // The parts of finish_step: the times and the failure (one thread), then, after the sort, the step counted.
+  void close_step(int threads) {
     schedule_.end_region(threads);
     report_first_bad_particle();
-    if (n_steps_ % sort_interval == 0 && !failure_.failed) sort_particles();
+  }
+  void count_step() {
     ++n_steps_;
     step_seconds_ += seconds_now() - step_started_;
   }
+  bool sort_due() const { return n_steps_ % sort_interval == 0; }
 
   // Compensated sum so that t = k·Δt stays exact enough to hit output times.
   void advance_clock(double dt) {
@@ -157,6 +165,21 @@ class Stepper {
   void sort_particles() {
     particles_.sort_by(schedule_.order(), sort_buffers_);
     schedule_.forget_order();
+  }
+  // sort_particles by every thread of a team of `team`, between the steps, with sort_buffers_ sized: each thread
+  // gathers the new positions of its next step's block (its stress loop's particles, about its slab), so that
+  // their data is written by the core that uses it, and thread 0 takes each round's fields after the team's
+  // barrier. (On thread 0 alone the sort took the other thread's time as well, unseen by its waits, and left
+  // its particles' data in thread 0's cache.) The caller's barrier after it ends the last round.
+  void sort_particles_in_team(int team) {
+    const IndexBlock mine = schedule_.block(particles_.n_particles());
+    for (int round = 0; round < Particles<Dim>::sort_rounds; ++round) {
+      particles_.gather_round(round, schedule_.order(), sort_buffers_, mine.begin, mine.end);
+      between_steps_.arrive_and_wait(team);  // every range gathered
+      if (thread_index() == 0) particles_.take_round(round, sort_buffers_);
+      if (round + 1 < Particles<Dim>::sort_rounds) between_steps_.arrive_and_wait(team);  // the fields taken
+    }
+    if (thread_index() == 0) schedule_.forget_order();
   }
 
   // Steps 1–9 and the check, by every thread of the calling region (or by the
@@ -267,10 +290,19 @@ void Stepper<Dim, Order, Fluid>::step_while(double dt, const std::function<doubl
   {
     const int team = team_size();
     for (;;) {
+      const bool sort = sort_due();  // read before thread 0 counts the step
       run_kernels(dt, time_);  // dt and t^{k+1}, which begin_step set before the barrier
       between_steps_.arrive_and_wait(team);  // in place of the region's join
       if (thread_index() == 0) {
-        finish_step(threads);
+        close_step(threads);
+        if (sort) sort_buffers_.resize(particles_.n_particles());
+      }
+      if (sort) {
+        between_steps_.arrive_and_wait(team);  // the failure and the next step's blocks known to all
+        if (!failure_.failed) sort_particles_in_team(team);
+      }
+      if (thread_index() == 0) {
+        count_step();
         try {
           dt = next_dt();
         } catch (...) {  // must not leave the region: carried out of it
