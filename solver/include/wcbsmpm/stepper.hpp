@@ -186,8 +186,11 @@ class Stepper {
   // calling thread outside one). Steps 5–6 and 7–9 + check are each one pass
   // over the particles (the same results as the separate kernels, bit for
   // bit). Six barriers: two in the build, one after each of P2G, the grid
-  // update, G2P + remap and the remapped velocity; step_while's barrier after
-  // the step is the seventh. The schedule times each thread's waits (StripSchedule, ThreadTimes).
+  // update, G2P + remap and the remapped velocity. The schedule times each
+  // thread's waits at them (StripSchedule, ThreadTimes). step_while adds two
+  // between steps (their waits count as region_end and region_start) and, on
+  // a step that sorts, eight (sort_particles_in_team), whose waits no sync
+  // point counts.
   void run_kernels(double dt, double t_new) {
     schedule_.enter_region();
     // No barrier after the clear: the build's two come before P2G.
