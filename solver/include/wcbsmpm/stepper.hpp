@@ -169,8 +169,8 @@ class Stepper {
   // sort_particles by every thread of a team of `team`, between the steps, with sort_buffers_ sized: each thread
   // gathers the new positions of its next step's block (its stress loop's particles, about its slab), so that
   // their data is written by the core that uses it, and thread 0 takes each round's fields after the team's
-  // barrier. (On thread 0 alone the sort took the other thread's time as well, unseen by its waits, and left
-  // its particles' data in thread 0's cache.) The caller's barrier after it ends the last round.
+  // barrier. (On thread 0 alone the sort took the other threads' time as well, unseen by their waits:
+  // docs/performance_threads.md.) The caller's barrier after it ends the last round.
   void sort_particles_in_team(int team) {
     const IndexBlock mine = schedule_.block(particles_.n_particles());
     for (int round = 0; round < Particles<Dim>::sort_rounds; ++round) {
