@@ -52,8 +52,8 @@ double one_way_ns(int a, int b, int round_trips, int rounds) {
     // stops after `budget` (checked between round trips), so that on a machine whose CPUs are taken, where a
     // trip can wait for a time slice, the measurement stays short.
     // The line on a cache line of its own: the flags and counters beside it on the stack, written by one of
-    // the threads, would add their own transfers to each trip (measured: 290-330 ns a trip where a lone line took
-    // 160-190 ns in the same minutes).
+    // the threads, added their own transfers to each trip and read 1.7 times the standalone ping-pong's time
+    // (docs/performance_threads.md).
     struct alignas(64) Line {
       std::atomic<long> value{0};
     };
