@@ -60,7 +60,7 @@ struct Sizes {
   static constexpr int P = Dim == 2 ? 2 : 4;         // Grid::padded
   static constexpr double vec = 8.0 * D;             // Vec<Dim>
   static constexpr double mat = 8.0 * D * D;         // Mat<Dim>
-  static constexpr double sums = 8.0 * (2 * D + 2);  // Grid::Sums
+  static constexpr double sums = 64.0;               // Grid::Sums, 8 doubles
   static constexpr double motion = 16.0 * P;         // Grid::Motion
   static constexpr double padded = 8.0 * P;          // Grid::Padded
   // ParticleWeights: S and dS (Dim × s doubles each) and first (Dim ints), rounded up to 8 bytes.
@@ -82,23 +82,12 @@ constexpr Counts counts(Kernel k) {
       return {D * (4.0 + s * (5.0 * q - 1.0)), Z::vec + Z::weights, 0.0, 0.0};
     }
     case Kernel::p2g: {
-      // faces_touched 4 per axis; m v (D mul), sigma V (D² mul); per row and per DOF as below (Order < 3: the
-      // per-field form, in 3D on the record's two 4-lane halves; Order >= 3: whole Sums records).
+      // faces_touched 4 per axis; m v (D mul), sigma V (D² mul). On the record's two 4-lane halves, every order:
+      // per row [m, mv]_row and along_x (4 mul each), across (4 mul; 3D also 4 FMA); per DOF the [m, mv] FMA and
+      // the force's mul, FMA and subtraction (4 lanes each).
       const double setup = 4.0 * D + D + D * D;
-      double per_row = 0.0, per_dof = 0.0;
-      if constexpr (Order >= 3) {
-        const double r = 2.0 * D + 2.0;  // entries of a Sums record
-        per_row = row_factors + (D == 3 ? 3.0 * r + 2.0 * r + r : 3.0 * r + r);
-        per_dof = 4.0 * r;
-      } else if constexpr (D == 3) {
-        // [m, mv]_row, along_x (4 mul each), across (4 mul, 4 FMA); per DOF the [m, mv] FMA (4 lanes) and the
-        // force's mul, FMA and subtraction (4 lanes).
-        per_row = row_factors + 4.0 + 4.0 + 12.0;
-        per_dof = 8.0 + 16.0;
-      } else {
-        per_row = row_factors + 1.0 + D + D + (D == 3 ? 3.0 * D : 1.0 * D);
-        per_dof = 2.0 + 2.0 * D + 4.0 * D;
-      }
+      const double per_row = row_factors + 4.0 + 4.0 + (D == 3 ? 12.0 : 4.0);
+      const double per_dof = 8.0 + 16.0;
       // Particle part: x, half size, v, m, sigma, V, weights read. DOF part: the clear (Sums, mv_bar, the faces
       // byte written) and the scatter (Sums read and written).
       return {setup + Z::rows * per_row + Z::dofs * per_dof,

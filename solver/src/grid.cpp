@@ -3,6 +3,7 @@
 #include "wcbsmpm/grid.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 namespace wcbsmpm {
 namespace {
@@ -32,6 +33,7 @@ Grid<Dim>::Grid(const Vec<Dim>& size, const std::array<int, Dim>& n_cells, int o
     stride_[axis] = n;
     n *= static_cast<std::size_t>(n_dofs_[axis]);
   }
+  assert(stride_[1] == y_stride);
   faces_touched_I.assign(n, 0);
   sums_I.assign(n, Sums::Zero());
   a_v_I.assign(n, Motion::Zero());

@@ -84,6 +84,10 @@ class Grid {
   const std::array<std::size_t, Dim>& strides() const { return stride_; }
   const std::array<KnotVector, Dim>& knot_vectors() const { return knots_; }
 
+  /// The stride of y, the unit stride, as a constant: the stencil loops then
+  /// need no load and no multiplication for it (and GCC made a second copy of
+  /// the 3D P2G loop for the case that it is 1).
+  static constexpr std::size_t y_stride = 1;
   /// Axes from the unit stride up: y, (z,) x.
   static constexpr std::array<std::size_t, Dim> fastest_first = [] {
     if constexpr (Dim == 2) return std::array<std::size_t, 2>{1, 0};
@@ -132,12 +136,14 @@ class Grid {
   /// Zero them on the DOFs of a box only, without a barrier.
   void clear(const DofBox<Dim>& box);
 
-  /// What P2G sums on one DOF (eqs. 5–7), packed in one record (one cache
-  /// line in 3D) so that a particle's row of DOFs is one stream of stores and
-  /// a DOF's update can be whole-register multiply-adds:
-  /// 2D [m_I, 0, (mv)_I, f_I], 3D [m_I, (mv)_I, f_I, 0]. The slot that stays
-  /// 0 aligns the momentum or the force to SIMD registers.
-  using Sums = Eigen::Matrix<double, 2 * Dim + 2, 1>;
+  /// What P2G sums on one DOF (eqs. 5–7), packed in one record of 64 bytes
+  /// (32-byte aligned) so that a particle's row of DOFs is one stream of
+  /// stores and a DOF's update is two 4-lane multiply-adds, one on each half:
+  /// 2D [m_I, 0, (mv)_I | f_I, 0, 0], 3D [m_I, (mv)_I | f_I, 0]. The slots
+  /// that stay 0 pad the halves. (2D had 48 bytes and three 2-lane updates a
+  /// DOF, since a 4-lane half of a 48-byte record crosses a cache line every
+  /// other DOF; the 64-byte form is faster at every order: docs/roofline.md.)
+  using Sums = Eigen::Matrix<double, 8, 1>;
   static constexpr int momentum_offset = Dim == 2 ? 2 : 1;
   static constexpr int force_offset = 4;
   /// m_I (kg), (mv)_I (kg m/s) and f_I (N) of the last P2G.
@@ -229,11 +235,12 @@ inline void for_each_stencil_row(const Grid<Dim>& grid, const ParticleWeights<Di
   const DofIndex I0 = grid.first_dof(w);
   if constexpr (Dim == 2) {
     for (int b = 0; b < s; ++b)
-      f(I0 + static_cast<std::size_t>(b) * grid.stride(1), w.S[1][b], std::array<double, 1>{w.dS[1][b]});
+      f(I0 + static_cast<std::size_t>(b) * Grid<Dim>::y_stride, w.S[1][b], std::array<double, 1>{w.dS[1][b]});
   } else {
+    const std::size_t z_stride = grid.stride(2);
     for (int c = 0; c < s; ++c)
       for (int b = 0; b < s; ++b)
-        f(I0 + static_cast<std::size_t>(c) * grid.stride(2) + static_cast<std::size_t>(b) * grid.stride(1),
+        f(I0 + static_cast<std::size_t>(c) * z_stride + static_cast<std::size_t>(b) * Grid<Dim>::y_stride,
           w.S[1][b] * w.S[2][c], std::array<double, 2>{w.dS[1][b] * w.S[2][c], w.S[1][b] * w.dS[2][c]});
   }
 }

@@ -8,10 +8,13 @@
 
 #include "wcbsmpm/boundary.hpp"
 #include "wcbsmpm/grid.hpp"
+#include "wcbsmpm/lanes.hpp"
 #include "wcbsmpm/particles.hpp"
 #include "wcbsmpm/strip_schedule.hpp"
 #include "wcbsmpm/weights.hpp"
 
+#include <cstring>
+#include <cstdlib>
 #include <vector>
 
 namespace wcbsmpm {
@@ -37,11 +40,17 @@ template <int Dim, int Order>
 void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
                                const StripSchedule& schedule, Grid<Dim>& grid, std::uint8_t faces = 0xFF) {
   using Sums = typename Grid<Dim>::Sums;
-  constexpr int mv = Grid<Dim>::momentum_offset, f = Grid<Dim>::force_offset;
+  constexpr int f = Grid<Dim>::force_offset;
+  static_assert(Grid<Dim>::momentum_offset + Dim <= f && f + 4 == Sums::RowsAtCompileTime, "[m, mv] then [f, 0…]");
   const Vec<Dim> box_size = grid.size();
   // always_inline: into the schedule's strip loop. Left to GCC, how much of a particle's work it inlined there
   // changed with the loop around it: the 3D q = 2 step took 8 % longer with the same kernels (perf: G2P + remap).
   schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
+    // The grid's array and stride in locals of the particle: the closure lives in the caller's frame, so the
+    // compiler must assume that a store to a record changes what it captured, and would load both again for
+    // every DOF.
+    Sums* const sums_I = grid.sums_I.data();
+    const std::size_t x_stride = grid.stride(0);
     const auto& w = weights[p];
     // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
     if (const std::uint8_t touched = faces & faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
@@ -49,66 +58,37 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
     const double m_p = particles.m_p[p];
     const Vec<Dim> mv_p = m_p * particles.v_p[p];
     const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
-    // Row by row: σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}).
-    if constexpr (Order >= 3) {
-      // Whole records: a DOF of the row gets S_x·with_S_x + dS_x·with_dS_x,
-      // two or three register-wide multiply-adds and one record store. This
-      // costs a setup per particle (the vectors below) that pays off only on
-      // rows of four DOFs: against the per-field form, 3D at Δ = 0.02 m took
-      // 6 % less at q = 3, 4 % more at q = 2 and 15 % more at q = 1.
-      Sums mass_momentum = Sums::Zero();  // m_p and m_p v_p in their slots
-      mass_momentum[0] = m_p;
-      mass_momentum.template segment<Dim>(mv) = mv_p;
-      std::array<Sums, Dim> sigmaV_col;  // the columns of σ_p V_p in the force slots
-      for (std::size_t k = 0; k < Dim; ++k) {
-        sigmaV_col[k].setZero();
-        sigmaV_col[k].template segment<Dim>(f) = sigmaV_p.col(static_cast<int>(k));
-      }
-      for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-        Sums with_S_x = S_t * mass_momentum - dS_t[0] * sigmaV_col[1];
-        if constexpr (Dim == 3) with_S_x -= dS_t[1] * sigmaV_col[2];
-        const Sums with_dS_x = -S_t * sigmaV_col[0];
-        for (int a = 0; a <= Order; ++a)
-          grid.sums_I[grid.along_x(I_row, a)] += w.S[0][a] * with_S_x + w.dS[0][a] * with_dS_x;
-      });
-    } else if constexpr (Dim == 3) {
-      // The per-field form on the record's two register-wide halves, [m, mv] and [f, 0] (Sums is 32-byte
-      // aligned): lane by lane the same products and sums as the per-field form below, so the same doubles, in
-      // two loads, two multiply-adds and two stores a DOF instead of split 3-vectors.
-      using Quad = Eigen::Matrix<double, 4, 1>;
-      static_assert(mv == 1 && f == 4, "the 3D record is [m, mv, f, 0]");
-      Quad mass_momentum;
-      mass_momentum << m_p, mv_p;
-      std::array<Quad, 3> sigmaV_col;
-      for (std::size_t k = 0; k < 3; ++k) sigmaV_col[k] << sigmaV_p.col(static_cast<int>(k)), 0.0;
-      for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-        const Quad mass_momentum_row = S_t * mass_momentum;
-        const Quad along_x = S_t * sigmaV_col[0];
-        Quad across = dS_t[0] * sigmaV_col[1];
-        across += dS_t[1] * sigmaV_col[2];
-        for (int a = 0; a <= Order; ++a) {
-          auto& sums = grid.sums_I[grid.along_x(I_row, a)];
-          const double S_x = w.S[0][a], dS_x = w.dS[0][a];
-          sums.template head<4>() += S_x * mass_momentum_row;
-          sums.template tail<4>() -= dS_x * along_x + S_x * across;
-        }
-      });
+    // Row by row: σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}), on the record's two halves,
+    // [m, 0, mv] (2D) or [m, mv] (3D), and [f, 0…]: lane by lane m += S_x S_t m_p, mv += S_x S_t m_p v_p and
+    // f −= S_x Σ_k dS_t[k] σV e_{k+1} + dS_x S_t σV e_x, the padding lanes staying +0 (S_x ≥ 0): two loads, two
+    // multiply-adds and two stores a DOF, at every order (faster than whole-record updates at q = 3:
+    // docs/roofline.md). The force's two products are summed in the order whose contraction into an FMA gives
+    // the doubles of the earlier per-field (Eigen) form at q = 1, 2; the other order changes the state checksums.
+    Lanes4 mass_momentum, sigmaV_col[Dim];
+    if constexpr (Dim == 2) {
+      mass_momentum = Lanes4{m_p, 0.0, mv_p[0], mv_p[1]};
+      for (int k = 0; k < 2; ++k) sigmaV_col[k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), 0.0, 0.0};
     } else {
-      for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-        const double m_row = S_t * m_p;
-        const Vec<Dim> mv_row = S_t * mv_p;
-        const Vec<Dim> along_x = S_t * sigmaV_p.col(0);
-        Vec<Dim> across = dS_t[0] * sigmaV_p.col(1);
-        if constexpr (Dim == 3) across += dS_t[1] * sigmaV_p.col(2);
-        for (int a = 0; a <= Order; ++a) {
-          auto& sums = grid.sums_I[grid.along_x(I_row, a)];
-          const double S_x = w.S[0][a], dS_x = w.dS[0][a];
-          sums[0] += S_x * m_row;
-          sums.template segment<Dim>(mv) += S_x * mv_row;
-          sums.template segment<Dim>(f) -= dS_x * along_x + S_x * across;
-        }
-      });
+      mass_momentum = Lanes4{m_p, mv_p[0], mv_p[1], mv_p[2]};
+      for (int k = 0; k < 3; ++k) sigmaV_col[k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), sigmaV_p(2, k), 0.0};
     }
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
+      const Lanes4 mass_momentum_row = S_t * mass_momentum;
+      const Lanes4 along_x = S_t * sigmaV_col[0];
+      Lanes4 across = dS_t[0] * sigmaV_col[1];
+      if constexpr (Dim == 3) across += dS_t[1] * sigmaV_col[2];
+      for (int a = 0; a <= Order; ++a) {
+        double* const sums = sums_I[I_row + static_cast<std::size_t>(a) * x_stride].data();
+        const double S_x = w.S[0][a], dS_x = w.dS[0][a];
+        Lanes4 head, tail;
+        load_lanes(head, sums);
+        load_lanes(tail, sums + f);
+        head += S_x * mass_momentum_row;
+        tail -= S_x * across + dS_x * along_x;
+        store_lanes(sums, head);
+        store_lanes(sums + f, tail);
+      }
+    });
   });
 }
 
@@ -195,10 +175,13 @@ template <int Dim, int Order>
 inline void interpolate_grid_motion(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, double dt,
                                     Particles<Dim>& particles, std::size_t p) {
   using Motion = typename Grid<Dim>::Motion;
+  // In locals, not read through `grid` at every DOF: the particle stores of the pass may alias the grid object.
+  const Motion* const a_v_I = grid.a_v_I.data();
+  const std::size_t x_stride = grid.stride(0);
   Motion a_v_p = Motion::Zero();  // [Σ S_Ip a_I, Σ S_Ip v_I^{k+1}]
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
     Motion a_v_row = Motion::Zero();
-    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * grid.a_v_I[grid.along_x(I_row, a)];
+    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * a_v_I[I_row + static_cast<std::size_t>(a) * x_stride];
     a_v_p += S_t * a_v_row;
   });
   particles.v_p[p] += dt * a_v_p.template head<Dim>();
@@ -242,12 +225,29 @@ template <int Dim, int Order>
 inline void scatter_remapped_momentum(const Particles<Dim>& particles, const ParticleWeights<Dim, Order>& w,
                                       std::size_t p, Grid<Dim>& grid) {
   using Padded = typename Grid<Dim>::Padded;
-  Padded mv_p = Padded::Zero();
-  mv_p.template head<Dim>() = particles.m_p[p] * particles.v_p[p];
-  for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
-    const Padded mv_row = S_t * mv_p;
-    for (int a = 0; a <= Order; ++a) grid.mv_bar_padded_I[grid.along_x(I_row, a)] += w.S[0][a] * mv_row;
-  });
+  const Vec<Dim> mv = particles.m_p[p] * particles.v_p[p];
+  Padded* const mv_bar_I = grid.mv_bar_padded_I.data();  // in locals: as in interpolate_grid_motion
+  const std::size_t x_stride = grid.stride(0);
+  if constexpr (Dim == 3) {
+    // [m_p v_p, 0] built in a register (a Lanes4; an Eigen 4-vector built from the 3-vector went through the
+    // stack, a store-forwarding stall a particle), the multiply-adds lane by lane as Eigen's.
+    const Lanes4 mv_p{mv[0], mv[1], mv[2], 0.0};
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+      const Lanes4 mv_row = S_t * mv_p;
+      for (int a = 0; a <= Order; ++a) {
+        double* const mv_bar = mv_bar_I[I_row + static_cast<std::size_t>(a) * x_stride].data();
+        Lanes4 sum;
+        load_lanes(sum, mv_bar);
+        sum += w.S[0][a] * mv_row;
+        store_lanes(mv_bar, sum);
+      }
+    });
+  } else {
+    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
+      const Padded mv_row = S_t * mv;
+      for (int a = 0; a <= Order; ++a) mv_bar_I[I_row + static_cast<std::size_t>(a) * x_stride] += w.S[0][a] * mv_row;
+    });
+  }
 }
 
 /// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on
@@ -307,6 +307,8 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
   // Row by row: Σ_a v̄ ⊗ ∇S = (S_t Σ_a dS_x v̄) e_xᵀ + Σ_k dS_t[k] (Σ_a S_x v̄) e_{k+1}ᵀ.
   // L is summed with padded columns (register-wide) and cut to Dim × Dim.
   using Padded = typename Grid<Dim>::Padded;
+  const Padded* const v_bar_I = grid.v_bar_padded_I.data();  // in locals: as in interpolate_grid_motion
+  const std::size_t x_stride = grid.stride(0);
   if constexpr (Dim == 2) {
     // Both column sums of a row in one register, [Σ_a dS_x v̄, Σ_a S_x v̄] += [dS_x, dS_x, S_x, S_x] ⊙ [v̄, v̄], and
     // both columns of L in another: lane by lane the multiply-adds of the form below, so the same doubles, in one
@@ -319,7 +321,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
     for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
       Quad with_dS_S_x = Quad::Zero();
       for (int a = 0; a <= Order; ++a) {
-        const Padded& v = grid.v_bar_padded_I[grid.along_x(I_row, a)];
+        const Padded& v = v_bar_I[I_row + static_cast<std::size_t>(a) * x_stride];
         with_dS_S_x += dS_S_x[static_cast<std::size_t>(a)].cwiseProduct(v.template replicate<2, 1>());
       }
       Quad row_factors;
@@ -332,7 +334,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
     Padded with_dS_x = Padded::Zero(), with_S_x = Padded::Zero();
     for (int a = 0; a <= Order; ++a) {
-      const Padded& v = grid.v_bar_padded_I[grid.along_x(I_row, a)];
+      const Padded& v = v_bar_I[I_row + static_cast<std::size_t>(a) * x_stride];
       with_dS_x += w.dS[0][a] * v;
       with_S_x += w.S[0][a] * v;
     }
