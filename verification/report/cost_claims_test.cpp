@@ -49,7 +49,7 @@ std::vector<wcbsmpm::CostRow> table_with_a_failed_row() {
 /// The rows through bench.csv: written by the solver's cost_table_csv, read by the report's read_bench_csv.
 std::vector<r::BenchRow> through_bench_csv(const std::vector<wcbsmpm::CostRow>& rows, const std::string& name) {
   const fs::path path = fs::temp_directory_path() / ("wcbsmpm_cost_claims_test_" + name + ".csv");
-  std::ofstream(path) << wcbsmpm::cost_table_csv(rows, {"0123456789ab", "2 cores (test)", "0 0 0", "0 0 0"});
+  std::ofstream(path) << wcbsmpm::cost_table_csv(rows, {"0123456789ab", "2 cores (test)", "0 0 0", "0 0 0", "", ""});
   auto read = r::read_bench_csv(path);
   fs::remove(path);
   return read;
