@@ -101,7 +101,10 @@ class Grid {
     return i;
   }
   /// The DOF a steps along x from I (a stencil row's a-th DOF).
-  DofIndex along_x(DofIndex I, int a) const { return I + static_cast<std::size_t>(a) * stride_[0]; }
+  DofIndex along_x(DofIndex I, int a) const { return along_x(I, a, stride_[0]); }
+  /// The same with the x-stride given: for kernels that hold it in a local,
+  /// since their stores to the DOF records may alias the grid object.
+  static DofIndex along_x(DofIndex I, int a, std::size_t x_stride) { return I + static_cast<std::size_t>(a) * x_stride; }
 
   /// Flat index of the first DOF of a particle's stencil.
   template <int Order>

@@ -12,7 +12,7 @@ namespace wcbsmpm {
 /// m_p v_p, a column of σ_p V_p and a zero lane) goes through the stack, and
 /// the 256-bit load of the scalars' 64- and 128-bit stores cannot be
 /// forwarded; a Lanes4 built from the same scalars stays in registers
-/// (measured: the 2D P2G kernel took 2.4 times as long with the Eigen form).
+/// (docs/roofline.md, "Records built in registers").
 /// Plain arrays of Lanes4, not std::array: GCC drops a vector type's
 /// attribute in a template argument.
 typedef double Lanes4 __attribute__((vector_size(32)));

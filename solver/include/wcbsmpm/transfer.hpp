@@ -13,8 +13,6 @@
 #include "wcbsmpm/strip_schedule.hpp"
 #include "wcbsmpm/weights.hpp"
 
-#include <cstring>
-#include <cstdlib>
 #include <vector>
 
 namespace wcbsmpm {
@@ -78,7 +76,7 @@ void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vecto
       Lanes4 across = dS_t[0] * sigmaV_col[1];
       if constexpr (Dim == 3) across += dS_t[1] * sigmaV_col[2];
       for (int a = 0; a <= Order; ++a) {
-        double* const sums = sums_I[I_row + static_cast<std::size_t>(a) * x_stride].data();
+        double* const sums = sums_I[Grid<Dim>::along_x(I_row, a, x_stride)].data();
         const double S_x = w.S[0][a], dS_x = w.dS[0][a];
         Lanes4 head, tail;
         load_lanes(head, sums);
@@ -181,7 +179,7 @@ inline void interpolate_grid_motion(const Grid<Dim>& grid, const ParticleWeights
   Motion a_v_p = Motion::Zero();  // [Σ S_Ip a_I, Σ S_Ip v_I^{k+1}]
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
     Motion a_v_row = Motion::Zero();
-    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * a_v_I[I_row + static_cast<std::size_t>(a) * x_stride];
+    for (int a = 0; a <= Order; ++a) a_v_row += w.S[0][a] * a_v_I[Grid<Dim>::along_x(I_row, a, x_stride)];
     a_v_p += S_t * a_v_row;
   });
   particles.v_p[p] += dt * a_v_p.template head<Dim>();
@@ -235,7 +233,7 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
     for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
       const Lanes4 mv_row = S_t * mv_p;
       for (int a = 0; a <= Order; ++a) {
-        double* const mv_bar = mv_bar_I[I_row + static_cast<std::size_t>(a) * x_stride].data();
+        double* const mv_bar = mv_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)].data();
         Lanes4 sum;
         load_lanes(sum, mv_bar);
         sum += w.S[0][a] * mv_row;
@@ -245,7 +243,7 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
   } else {
     for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto&) {
       const Padded mv_row = S_t * mv;
-      for (int a = 0; a <= Order; ++a) mv_bar_I[I_row + static_cast<std::size_t>(a) * x_stride] += w.S[0][a] * mv_row;
+      for (int a = 0; a <= Order; ++a) mv_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)] += w.S[0][a] * mv_row;
     });
   }
 }
@@ -321,7 +319,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
     for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
       Quad with_dS_S_x = Quad::Zero();
       for (int a = 0; a <= Order; ++a) {
-        const Padded& v = v_bar_I[I_row + static_cast<std::size_t>(a) * x_stride];
+        const Padded& v = v_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)];
         with_dS_S_x += dS_S_x[static_cast<std::size_t>(a)].cwiseProduct(v.template replicate<2, 1>());
       }
       Quad row_factors;
@@ -334,7 +332,7 @@ inline Mat<Dim> velocity_gradient(const Grid<Dim>& grid, const ParticleWeights<D
   for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
     Padded with_dS_x = Padded::Zero(), with_S_x = Padded::Zero();
     for (int a = 0; a <= Order; ++a) {
-      const Padded& v = v_bar_I[I_row + static_cast<std::size_t>(a) * x_stride];
+      const Padded& v = v_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)];
       with_dS_x += w.dS[0][a] * v;
       with_S_x += w.S[0][a] * v;
     }
