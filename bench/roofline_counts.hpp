@@ -63,8 +63,9 @@ struct Sizes {
   static constexpr double sums = 64.0;               // Grid::Sums, 8 doubles
   static constexpr double motion = 16.0 * P;         // Grid::Motion
   static constexpr double padded = 8.0 * P;          // Grid::Padded
-  // ParticleWeights: S and dS (Dim × s doubles each) and first (Dim ints), rounded up to 8 bytes.
-  static constexpr double weights = 16.0 * D * s + 8.0 * ((4 * D + 7) / 8);
+  static constexpr int lanes = s <= 2 ? 2 : 4;       // SpanPolynomials::lanes (orders 1-3)
+  // ParticleWeights: S and dS (Dim × lanes doubles each) and first (Dim ints), rounded up to 8 bytes.
+  static constexpr double weights = 16.0 * D * lanes + 8.0 * ((4 * D + 7) / 8);
   static constexpr int rows = D == 2 ? s : s * s;     // stencil rows along x, s^(Dim-1)
   static constexpr int dofs = rows * s;               // stencil DOFs, s^Dim
 };
@@ -78,8 +79,9 @@ constexpr Counts counts(Kernel k) {
   switch (k) {
     case Kernel::weights: {
       // SpanPolynomials::evaluate per axis: locate 4 (two subtract-multiply pairs), then per function Horner's
-      // value (q FMA), slope (1 mul, q-1 times mul + FMA), 1 mul by the inverse span length: 5q - 1.
-      return {D * (4.0 + s * (5.0 * q - 1.0)), Z::vec + Z::weights, 0.0, 0.0};
+      // value (q FMA) and slope (q - 1 FMA on the table's j c_j), 1 mul by the inverse span length: 4q - 1 (the
+      // padding lanes' work not counted).
+      return {D * (4.0 + s * (4.0 * q - 1.0)), Z::vec + Z::weights, 0.0, 0.0};
     }
     case Kernel::p2g: {
       // faces_touched 4 per axis; m v (D mul), sigma V (D² mul). On the record's two 4-lane halves, every order:

@@ -48,6 +48,8 @@ SpanPolynomials<Order>::SpanPolynomials(const KnotVector& knots) : knots_(knots)
     const double x0 = knots.knot(k), length = knots.knot(k + 1) - x0;
     span.inverse_length = length > 0.0 ? 1.0 / length : 0.0;
     span.coefficients = {};
+    span.value = {};
+    span.slope = {};
     if (length == 0.0) continue;  // empty span: never evaluated
     // The recursion of eq. 2 on polynomials in t, ξ = x0 + length·t.
     // N[r] holds N_{k−p+r, p}, r = 0..p.
@@ -79,6 +81,11 @@ SpanPolynomials<Order>::SpanPolynomials(const KnotVector& knots) : knots_(knots)
       N = next;
     }
     for (int r = 0; r <= Order; ++r) span.coefficients[static_cast<std::size_t>(r)] = N[r];
+    for (std::size_t r = 0; r <= Order; ++r)
+      for (std::size_t j = 0; j <= Order; ++j) {
+        span.value[j][r] = N[r][j];
+        if (j < Order) span.slope[j][r] = static_cast<double>(j + 1) * N[r][j + 1];
+      }
   }
   // Uniform lookup when every span of the range has the same length (the
   // open uniform vectors of the solver).

@@ -38,7 +38,7 @@ struct DenseValues {
 /// The fast evaluator (SpanPolynomials::evaluate) at x, zero outside its stencil.
 template <int Order>
 DenseValues fast_dense(const SpanPolynomials<Order>& basis, double x) {
-  std::array<double, Order + 1> S{}, dS{};
+  typename SpanPolynomials<Order>::Values S{}, dS{};
   DenseValues out;
   out.first = basis.evaluate(x, S, dS);
   out.S.assign(static_cast<std::size_t>(basis.knots().n_basis()), 0.0);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "wcbsmpm/knot_vector.hpp"
+#include "wcbsmpm/lanes.hpp"
 
 #include <array>
 #include <cassert>
@@ -37,6 +38,11 @@ template <int Order>
 class SpanPolynomials {
  public:
   static constexpr int support = Order + 1;  ///< non-zero functions per span
+  /// support rounded up to a vector's lanes (2, 4 or 8): the functions of a
+  /// span are evaluated side by side, one lane each, the lanes past support 0.
+  static constexpr int lanes = support <= 2 ? 2 : support <= 4 ? 4 : 8;
+  /// Values or derivatives of a span's functions, padded to lanes.
+  using Values = std::array<double, lanes>;
   /// coefficients[r][j]: coefficient of t^j of basis function (first + r).
   using Coefficients = std::array<std::array<double, Order + 1>, Order + 1>;
 
@@ -45,24 +51,29 @@ class SpanPolynomials {
   const KnotVector& knots() const { return knots_; }
 
   /// Values S[r] and derivatives dS[r] (per unit ξ) of the basis functions
-  /// first, …, first+Order at ξ; returns first. Cost: 2(q+1)² fused
-  /// multiply-adds and one span lookup.
-  int evaluate(double xi, std::array<double, support>& S, std::array<double, support>& dS) const {
+  /// first, …, first+Order at ξ, 0 in the lanes past them; returns first.
+  /// Cost: one span lookup and 2q − 1 multiply-adds and one multiply, each on
+  /// all the functions at once (lane r: function r, Horner's rule as it is
+  /// written for one function, so the same doubles).
+  int evaluate(double xi, Values& S, Values& dS) const {
     int k;
     double t;
     locate(xi, k, t);
     const Span& span = spans_[static_cast<std::size_t>(k)];
-    for (int r = 0; r < support; ++r) {
-      const auto& c = span.coefficients[static_cast<std::size_t>(r)];
-      double value = c[Order];
-      double slope = Order * c[Order];
-      for (int j = Order - 1; j >= 0; --j) {
-        value = value * t + c[static_cast<std::size_t>(j)];
-        if (j > 0) slope = slope * t + j * c[static_cast<std::size_t>(j)];
-      }
-      S[static_cast<std::size_t>(r)] = value;
-      dS[static_cast<std::size_t>(r)] = slope * span.inverse_length;
+    Lanes<lanes> value, slope, c;
+    load_lanes(value, span.value[Order].data());
+    for (int j = Order - 1; j >= 0; --j) {
+      load_lanes(c, span.value[static_cast<std::size_t>(j)].data());
+      value = value * t + c;
     }
+    load_lanes(slope, span.slope[Order - 1].data());
+    for (int j = Order - 2; j >= 0; --j) {
+      load_lanes(c, span.slope[static_cast<std::size_t>(j)].data());
+      slope = slope * t + c;
+    }
+    slope *= span.inverse_length;
+    store_lanes(S.data(), value);
+    store_lanes(dS.data(), slope);
     return k;  // the first non-zero DOF
   }
 
@@ -73,6 +84,12 @@ class SpanPolynomials {
  private:
   struct Span {
     Coefficients coefficients;
+    // The same, lane r function r: value[j] holds the coefficients of t^j,
+    // slope[j] those of t^j in the derivative, (j+1)·coefficients[r][j+1]
+    // (the products Horner's rule for the slope forms, exact or rounded as
+    // it rounds them).
+    std::array<Values, Order + 1> value;
+    std::array<Values, Order> slope;
     double inverse_length;
   };
 

@@ -1,4 +1,5 @@
-// Lanes4: four doubles as one GCC/Clang vector, for the transfers' register-wide updates of a DOF record.
+// Lanes4 and Lanes<N>: doubles as one GCC/Clang vector, for the register-wide updates of a DOF record (the
+// transfers) and of a particle's basis values (SpanPolynomials).
 #pragma once
 
 #include <cstring>
@@ -17,11 +18,28 @@ namespace wcbsmpm {
 /// attribute in a template argument.
 typedef double Lanes4 __attribute__((vector_size(32)));
 
-/// lanes = p[0, 4) (any alignment; by reference, so that no function passes
-/// a 256-bit vector by value in a build without AVX: its ABI differs).
-inline void load_lanes(Lanes4& lanes, const double* p) { std::memcpy(&lanes, p, sizeof lanes); }
+/// N doubles (N a power of two) as one vector, as Lanes4: Lanes<2> is one
+/// 128-bit register, Lanes<8> two 256-bit ones.
+template <int N>
+struct LaneVector {
+  static_assert(N >= 2 && (N & (N - 1)) == 0, "vector lanes come in powers of two");
+  typedef double type __attribute__((vector_size(N * sizeof(double))));
+};
+template <int N>
+using Lanes = typename LaneVector<N>::type;
 
-/// p[0, 4) = lanes.
-inline void store_lanes(double* p, const Lanes4& lanes) { std::memcpy(p, &lanes, sizeof lanes); }
+/// lanes = p[0, N) for a vector of N lanes (any alignment; by reference, so
+/// that no function passes a 256-bit vector by value in a build without AVX:
+/// its ABI differs).
+template <class V>
+inline void load_lanes(V& lanes, const double* p) {
+  std::memcpy(&lanes, p, sizeof lanes);
+}
+
+/// p[0, N) = lanes.
+template <class V>
+inline void store_lanes(double* p, const V& lanes) {
+  std::memcpy(p, &lanes, sizeof lanes);
+}
 
 }  // namespace wcbsmpm

@@ -10,13 +10,14 @@ namespace wcbsmpm {
 
 /// S_Ip and ∇S_Ip factors of one particle, per axis: the q+1 non-zero
 /// one-dimensional values S[a][r] and derivatives dS[a][r] (1/m) of the
-/// functions first[a] + r. Computed once per particle per step and reused by
-/// P2G, G2P and the remap; fixed size, no allocation.
+/// functions first[a] + r, r ≤ q (the arrays are padded to
+/// SpanPolynomials::lanes, which it writes whole). Computed once per particle
+/// per step and reused by P2G, G2P and the remap; fixed size, no allocation.
 template <int Dim, int Order>
 struct ParticleWeights {
   static constexpr int support = Order + 1;
-  std::array<std::array<double, support>, Dim> S;
-  std::array<std::array<double, support>, Dim> dS;
+  std::array<typename SpanPolynomials<Order>::Values, Dim> S;
+  std::array<typename SpanPolynomials<Order>::Values, Dim> dS;
   std::array<int, Dim> first;
 };
 
