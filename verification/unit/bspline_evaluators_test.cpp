@@ -100,6 +100,31 @@ TYPED_TEST(BSplineEvaluators, FastEvaluatorMatchesOracleOnEveryGridLineOfUniform
   EXPECT_EQ(n_bad, 0) << n_bad << " of " << n_lines << " grid lines disagree, e.g." << first_bad.str();
 }
 
+// The evaluator works on all SpanPolynomials::lanes of S and dS at once and writes them whole (ParticleWeights
+// keeps them so): the lanes past the q + 1 functions of the span hold exactly 0 (no function, no slope), at
+// every sample point, knots and ends included, whatever the arrays held before (NaN here).
+TYPED_TEST(BSplineEvaluators, LanesPastTheSpansFunctionsAreWrittenZero) {
+  constexpr int q = TypeParam::value;
+  using Basis = SpanPolynomials<q>;
+  static_assert(Basis::lanes >= Basis::support);
+  for (const auto& family : all_families(q)) {
+    SCOPED_TRACE(describe(family));
+    const Basis basis(KnotVector(family.knots, q));
+    std::vector<double> points = sample_points(family);
+    points.insert(points.end(), family.knots.begin(), family.knots.end());
+    for (const double x : points) {
+      typename Basis::Values S, dS;
+      S.fill(std::nan(""));
+      dS.fill(std::nan(""));
+      basis.evaluate(x, S, dS);
+      for (int r = Basis::support; r < Basis::lanes; ++r) {
+        EXPECT_EQ(S[static_cast<std::size_t>(r)], 0.0) << "lane " << r << " of S at x = " << x;
+        EXPECT_EQ(dS[static_cast<std::size_t>(r)], 0.0) << "lane " << r << " of dS at x = " << x;
+      }
+    }
+  }
+}
+
 // The literal recursion of eqs. 1–3, cox_de_boor(), is the solver's own
 // reference evaluator; it must agree with the oracle everywhere, ends included.
 TYPED_TEST(BSplineEvaluators, ReferenceEvaluatorMatchesOracle) {

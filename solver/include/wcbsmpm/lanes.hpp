@@ -18,8 +18,8 @@ namespace wcbsmpm {
 /// attribute in a template argument.
 typedef double Lanes4 __attribute__((vector_size(32)));
 
-/// N doubles (N a power of two) as one vector, as Lanes4: Lanes<2> is one
-/// 128-bit register, Lanes<8> two 256-bit ones.
+/// N doubles (N a power of two) as one vector, as Lanes4: with AVX2,
+/// Lanes<2> is one 128-bit register and Lanes<8> two 256-bit ones.
 template <int N>
 struct LaneVector {
   static_assert(N >= 2 && (N & (N - 1)) == 0, "vector lanes come in powers of two");
