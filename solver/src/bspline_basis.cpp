@@ -47,7 +47,6 @@ SpanPolynomials<Order>::SpanPolynomials(const KnotVector& knots) : knots_(knots)
     Span& span = spans_[static_cast<std::size_t>(k - Order)];
     const double x0 = knots.knot(k), length = knots.knot(k + 1) - x0;
     span.inverse_length = length > 0.0 ? 1.0 / length : 0.0;
-    span.coefficients = {};
     span.value = {};
     span.slope = {};
     if (length == 0.0) continue;  // empty span: never evaluated
@@ -80,7 +79,6 @@ SpanPolynomials<Order>::SpanPolynomials(const KnotVector& knots) : knots_(knots)
       }
       N = next;
     }
-    for (int r = 0; r <= Order; ++r) span.coefficients[static_cast<std::size_t>(r)] = N[r];
     for (std::size_t r = 0; r <= Order; ++r)
       for (std::size_t j = 0; j <= Order; ++j) {
         span.value[j][r] = N[r][j];

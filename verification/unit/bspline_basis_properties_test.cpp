@@ -125,7 +125,7 @@ TYPED_TEST(BSplineBasis, DerivativeMatchesCentralDifference) {
 // first + r, at the local coordinate t ∈ {0, 1} of a span of length len.
 template <int q>
 double span_derivative(const SpanPolynomials<q>& basis, int first, int r, int d, double t, double len) {
-  const auto& c = basis.coefficients(first)[static_cast<std::size_t>(r)];
+  const auto c = basis.coefficients(first)[static_cast<std::size_t>(r)];
   double value = 0.0;
   for (int j = q; j >= d; --j) {
     double falling = 1.0;  // j!/(j−d)!

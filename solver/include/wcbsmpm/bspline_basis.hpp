@@ -78,16 +78,20 @@ class SpanPolynomials {
   }
 
   /// Polynomial coefficients on the span whose first non-zero function is
-  /// `first` (for tests and the report).
-  const Coefficients& coefficients(int first) const { return spans_[static_cast<std::size_t>(first)].coefficients; }
+  /// `first` (for tests), read from the evaluator's table.
+  Coefficients coefficients(int first) const {
+    const Span& span = spans_[static_cast<std::size_t>(first)];
+    Coefficients c;
+    for (std::size_t r = 0; r <= Order; ++r)
+      for (std::size_t j = 0; j <= Order; ++j) c[r][j] = span.value[j][r];
+    return c;
+  }
 
  private:
   struct Span {
-    Coefficients coefficients;
-    // The same, lane r function r: value[j] holds the coefficients of t^j,
-    // slope[j] those of t^j in the derivative, (j+1)·coefficients[r][j+1]
-    // (the products Horner's rule for the slope forms, exact or rounded as
-    // it rounds them).
+    // Lane r function r: value[j] holds the coefficients of t^j, slope[j]
+    // those of t^j in the derivative, (j+1)·value[j+1] (the products Horner's
+    // rule for the slope forms, exact or rounded as it rounds them).
     std::array<Values, Order + 1> value;
     std::array<Values, Order> slope;
     double inverse_length;

@@ -200,9 +200,8 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
   constexpr int s = Order + 1;
   const DofIndex I0 = grid.first_dof(w);
   if constexpr (Dim == 2) {
-    const std::size_t ny = grid.stride(1);
     for (int b = 0; b < s; ++b) {
-      const DofIndex row = I0 + static_cast<std::size_t>(b) * ny;
+      const DofIndex row = I0 + static_cast<std::size_t>(b) * Grid<Dim>::y_stride;
       const double Sy = w.S[1][b], dSy = w.dS[1][b];
       for (int a = 0; a < s; ++a) {
         const Vec<2> grad(w.dS[0][a] * Sy, w.S[0][a] * dSy);
@@ -211,11 +210,11 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
     }
   } else {
     static_assert(Dim == 3, "Dim must be 2 or 3");
-    const std::size_t ny = grid.stride(1), nz = grid.stride(2);
+    const std::size_t nz = grid.stride(2);
     for (int c = 0; c < s; ++c) {
       const double Sz = w.S[2][c], dSz = w.dS[2][c];
       for (int b = 0; b < s; ++b) {
-        const DofIndex row = I0 + static_cast<std::size_t>(c) * nz + static_cast<std::size_t>(b) * ny;
+        const DofIndex row = I0 + static_cast<std::size_t>(c) * nz + static_cast<std::size_t>(b) * Grid<Dim>::y_stride;
         const double Syz = w.S[1][b] * Sz, dSy_z = w.dS[1][b] * Sz, Sy_dz = w.S[1][b] * dSz;
         for (int a = 0; a < s; ++a) {
           const Vec<3> grad(w.dS[0][a] * Syz, w.S[0][a] * dSy_z, w.S[0][a] * Sy_dz);

@@ -6,20 +6,10 @@
 
 namespace wcbsmpm {
 
-/// Four doubles that the compiler keeps in one 256-bit register where the
-/// target has them (x86-64-v3: AVX2) and in two 128-bit ones otherwise; the
-/// arithmetic operators act lane by lane, so a lane's result is the scalar
-/// expression's. Why not an Eigen 4-vector: one built from scalars (m_p and
-/// m_p v_p, a column of σ_p V_p and a zero lane) goes through the stack, and
-/// the 256-bit load of the scalars' 64- and 128-bit stores cannot be
-/// forwarded; a Lanes4 built from the same scalars stays in registers
-/// (docs/roofline.md, "Records built in registers").
-/// Plain arrays of Lanes4, not std::array: GCC drops a vector type's
-/// attribute in a template argument.
-typedef double Lanes4 __attribute__((vector_size(32)));
-
-/// N doubles (N a power of two) as one vector, as Lanes4: with AVX2,
-/// Lanes<2> is one 128-bit register and Lanes<8> two 256-bit ones.
+/// N doubles (N a power of two) as one vector, which the compiler keeps in
+/// registers as wide as the target has (x86-64-v3, AVX2: Lanes<2> one
+/// 128-bit register, Lanes<4> one 256-bit, Lanes<8> two); the arithmetic
+/// operators act lane by lane, so a lane's result is the scalar expression's.
 template <int N>
 struct LaneVector {
   static_assert(N >= 2 && (N & (N - 1)) == 0, "vector lanes come in powers of two");
@@ -27,6 +17,15 @@ struct LaneVector {
 };
 template <int N>
 using Lanes = typename LaneVector<N>::type;
+
+/// Four doubles, the transfers' half of a DOF record. Why not an Eigen
+/// 4-vector: one built from scalars (m_p and m_p v_p, a column of σ_p V_p and
+/// a zero lane) goes through the stack, and the 256-bit load of the scalars'
+/// 64- and 128-bit stores cannot be forwarded; a Lanes4 built from the same
+/// scalars stays in registers (docs/roofline.md, "Records built in
+/// registers"). Plain arrays of Lanes4, not std::array: GCC drops a vector
+/// type's attribute in a template argument.
+using Lanes4 = Lanes<4>;
 
 /// lanes = p[0, N) for a vector of N lanes (any alignment; by reference, so
 /// that no function passes a 256-bit vector by value in a build without AVX:
