@@ -42,3 +42,8 @@ gtest_discover_tests(wall_pressure_test PROPERTIES LABELS transfer ENVIRONMENT O
 # traction's impulse through the stepper.
 wcbsmpm_gtest(bed_drag_test transfer bed_drag_test.cpp)
 gtest_discover_tests(bed_drag_test PROPERTIES LABELS transfer ENVIRONMENT OMP_NUM_THREADS=1)
+
+# Runs of particles that share a stencil: the stepper's sort puts them next to one another (stable, by cell within
+# a column, on one thread and two), and P2G on runs gives the doubles of one particle at a time.
+wcbsmpm_gtest(stencil_runs_test transfer stencil_runs_test.cpp)
+gtest_discover_tests(stencil_runs_test PROPERTIES LABELS transfer PROCESSORS 2)

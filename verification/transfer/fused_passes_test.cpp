@@ -79,6 +79,7 @@ long differing_fields(int threads, int n_steps) {
     remap_velocity(particles, weights, schedule, threshold, walls, grid);
     update_stress(grid, weights, dt, fluid, particles);
     if (k % Stepper<Dim, Order>::sort_interval == 0) {  // as the stepper reorders its particles
+      schedule.order_columns_by_cell(weights);
       particles.sort_by(schedule.order(), sort_buffers);
       schedule.forget_order();
     }

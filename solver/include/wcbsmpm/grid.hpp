@@ -225,26 +225,52 @@ inline void for_each_stencil_dof(const Grid<Dim>& grid, const ParticleWeights<Di
   }
 }
 
+/// The transverse factors of row (b, c) of a particle's stencil (c: the
+/// z-index, 3D only): S_t = S[1][b]·S[2][c] and dS_t, the same product with
+/// axis k+1 differentiated (2D: S_t = S[1][b], dS_t = {dS[1][b]}).
+template <int Dim>
+struct RowFactors {
+  double S_t;
+  std::array<double, Dim - 1> dS_t;
+};
+
+template <int Dim, int Order>
+inline RowFactors<Dim> stencil_row_factors(const ParticleWeights<Dim, Order>& w, int b, int c) {
+  if constexpr (Dim == 2)
+    return {w.S[1][b], {w.dS[1][b]}};
+  else
+    return {w.S[1][b] * w.S[2][c], {w.dS[1][b] * w.S[2][c], w.S[1][b] * w.dS[2][c]}};
+}
+
+/// f(I_row, b, c) for each of the (q+1)^(Dim−1) rows along x of the stencil
+/// that starts at DOF I0: the row (b, c) holds the DOFs
+/// grid.along_x(I_row, a), a = 0..q (2D: c = 0).
+template <int Dim, int Order, class F>
+inline void for_each_stencil_row_index(const Grid<Dim>& grid, DofIndex I0, F&& f) {
+  constexpr int s = Order + 1;
+  if constexpr (Dim == 2) {
+    for (int b = 0; b < s; ++b) f(I0 + static_cast<std::size_t>(b) * Grid<Dim>::y_stride, b, 0);
+  } else {
+    const std::size_t z_stride = grid.stride(2);
+    for (int c = 0; c < s; ++c)
+      for (int b = 0; b < s; ++b)
+        f(I0 + static_cast<std::size_t>(c) * z_stride + static_cast<std::size_t>(b) * Grid<Dim>::y_stride, b, c);
+  }
+}
+
 /// Visit a particle's stencil row by row along x (sum factorisation): for each
 /// of the (q+1)^(Dim−1) rows, f(I_row, S_t, dS_t) where the row holds the DOFs
 /// grid.along_x(I_row, a), a = 0..q, with S_Ip = S[0][a]·S_t and
 /// ∇S_Ip = (dS[0][a]·S_t, S[0][a]·dS_t[0], …): S_t is the product of the
 /// transverse factors and dS_t[k] the same product with axis k+1
-/// differentiated. Kernels then apply the x-factors in a short inner loop.
+/// differentiated (stencil_row_factors). Kernels then apply the x-factors in a
+/// short inner loop.
 template <int Dim, int Order, class F>
 inline void for_each_stencil_row(const Grid<Dim>& grid, const ParticleWeights<Dim, Order>& w, F&& f) {
-  constexpr int s = Order + 1;
-  const DofIndex I0 = grid.first_dof(w);
-  if constexpr (Dim == 2) {
-    for (int b = 0; b < s; ++b)
-      f(I0 + static_cast<std::size_t>(b) * Grid<Dim>::y_stride, w.S[1][b], std::array<double, 1>{w.dS[1][b]});
-  } else {
-    const std::size_t z_stride = grid.stride(2);
-    for (int c = 0; c < s; ++c)
-      for (int b = 0; b < s; ++b)
-        f(I0 + static_cast<std::size_t>(c) * z_stride + static_cast<std::size_t>(b) * Grid<Dim>::y_stride,
-          w.S[1][b] * w.S[2][c], std::array<double, 2>{w.dS[1][b] * w.S[2][c], w.S[1][b] * w.dS[2][c]});
-  }
+  for_each_stencil_row_index<Dim, Order>(grid, grid.first_dof(w), [&](DofIndex I_row, int b, int c) {
+    const RowFactors<Dim> row = stencil_row_factors(w, b, c);
+    f(I_row, row.S_t, row.dS_t);
+  });
 }
 
 }  // namespace wcbsmpm

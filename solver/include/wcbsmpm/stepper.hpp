@@ -163,6 +163,7 @@ class Stepper {
   // per particle varied by 1.18x from 1e3 to 1e6 particles instead of 1.88x.
   // The order is the same for any thread count; ids keep particles named.
   void sort_particles() {
+    schedule_.order_columns_by_cell(weights_);
     particles_.sort_by(schedule_.order(), sort_buffers_);
     schedule_.forget_order();
   }
@@ -172,6 +173,8 @@ class Stepper {
   // barrier. (On thread 0 alone the sort took the other threads' time as well, unseen by their waits:
   // docs/performance_threads.md.) The caller's barrier after it ends the last round.
   void sort_particles_in_team(int team) {
+    schedule_.order_columns_by_cell(weights_);  // each thread the columns of its slab
+    between_steps_.arrive_and_wait(team);        // the order complete
     const IndexBlock mine = schedule_.block(particles_.n_particles());
     for (int round = 0; round < Particles<Dim>::sort_rounds; ++round) {
       particles_.gather_round(round, schedule_.order(), sort_buffers_, mine.begin, mine.end);

@@ -114,6 +114,7 @@ class StripSchedule {
         width_(std::max(order + 1, 8)),
         n_strips_((grid.n_cells(axis) + width_ - 1) / width_),
         n_columns_(grid.n_cells(axis)),
+        n_rows_(Dim > 1 ? grid.n_cells(1) : 1),
         offsets_(static_cast<std::size_t>(n_strips_) + 1),
         column_offsets_(static_cast<std::size_t>(n_columns_) + 1),
         done_(std::make_unique<std::atomic<std::uint64_t>[]>(static_cast<std::size_t>(n_strips_))),
@@ -137,6 +138,7 @@ class StripSchedule {
       stencil_bounds_.resize(T);
     }
     if (accounts_.size() < T) accounts_.resize(T);
+    if (cell_scratch_.size() < T) cell_scratch_.resize(T);
     slab_begin_.reserve(T + 1);
   }
 
@@ -202,8 +204,19 @@ class StripSchedule {
     account.last_sync = team_barrier(account, SyncPoint::ordering);
   }
 
-  /// f(p) for every particle, for a scatter; a barrier at the end. Each
-  /// thread takes the strips its slab reaches, its part of each: first the
+  /// f(p) for every particle, for a scatter; a barrier at the end: as
+  /// for_each_range(), one particle at a time.
+  template <class F>
+  void for_each_particle(F&& f) const {
+    for_each_range([&](const std::size_t* particles, std::size_t count) __attribute__((always_inline)) {
+      for (std::size_t i = 0; i < count; ++i) f(particles[i]);
+    });
+  }
+
+  /// f(particles, count) for every part of the order a thread takes, for a
+  /// scatter: particles[0, count) consecutive in the strip order, so that a
+  /// kernel may hold the DOFs that consecutive particles share; a barrier at
+  /// the end. Each thread takes the strips its slab reaches, its part of each: first the
   /// even ones, then the odd ones; in each colour first the edge strips that
   /// others wait for, then those inside, then an edge strip whose part waits
   /// for the part to its left. An odd strip waits for its even neighbours
@@ -211,7 +224,7 @@ class StripSchedule {
   /// core waiting for the other 17–23 % of a 2-thread step. Timed: busy (its
   /// slab) and waiting (flags, barrier).
   template <class F>
-  void for_each_particle(F&& f) const {
+  void for_each_range(F&& f) const {
     const int T = team_size(), t = thread_index();
     if (slab_begin_.size() != static_cast<std::size_t>(T) + 1) {  // not built by this team: strips round-robin
       for (int colour = 0; colour < 2; ++colour) {
@@ -263,8 +276,8 @@ class StripSchedule {
           wait_until(s - 1, fully_done(s - 1));
           wait_until(s + 1, fully_done(s + 1));
         }
-        const std::size_t end = column_offsets_[static_cast<std::size_t>(hi)];
-        for (std::size_t k = column_offsets_[static_cast<std::size_t>(lo)]; k < end; ++k) f(order_[k]);
+        const std::size_t begin = column_offsets_[static_cast<std::size_t>(lo)];
+        f(order_.data() + begin, column_offsets_[static_cast<std::size_t>(hi)] - begin);
         done_[static_cast<std::size_t>(s)].store(base + static_cast<std::uint64_t>(t) + 1, std::memory_order_release);
       }
     }
@@ -446,6 +459,50 @@ class StripSchedule {
     return columns_of_thread(whole, column_start_);
   }
 
+  /// Put each column's part of the order (the last build's) in the order of
+  /// the cells the stencils start in, rows (y) within layers (z), keeping
+  /// the order within a cell: the particles that share a stencil then come
+  /// one after another, and a scatter holds their DOFs once for all of them
+  /// (for_each_stencil_run). Each thread of the region that built the order
+  /// orders the columns of its slab (the calling thread all of them outside
+  /// one); no barrier. The order is the same for any thread count. Binned by
+  /// column alone (build), the particles of a cell drift apart as they move
+  /// (2D q = 2 at Δ = 0.02 m: runs of 1.3 particles a stencil after 0.6 s
+  /// of flow where a cell holds 3.7); put in this order when they are sorted
+  /// (Stepper::sort_particles), they stay nearly so until the next sort.
+  template <int Dim, int Order>
+  void order_columns_by_cell(const std::vector<ParticleWeights<Dim, Order>>& weights) {
+    const int T = team_size(), t = thread_index();
+    const bool built_by_team = slab_begin_.size() == static_cast<std::size_t>(T) + 1;
+    if (!built_by_team && t != 0) return;
+    const int c0 = built_by_team ? slab_begin_[static_cast<std::size_t>(t)] : 0;
+    const int c1 = built_by_team ? slab_begin_[static_cast<std::size_t>(t) + 1] : n_columns_;
+    CellScratch& scratch = cell_scratch_[static_cast<std::size_t>(t)];
+    const auto cell_key = [&](std::size_t p) {
+      const auto& first = weights[p].first;
+      std::size_t key = static_cast<std::size_t>(first[1]);
+      if constexpr (Dim == 3) key += static_cast<std::size_t>(n_rows_) * static_cast<std::size_t>(first[2]);
+      return key;
+    };
+    for (int c = c0; c < c1; ++c) {
+      std::size_t* const part = order_.data() + column_offsets_[static_cast<std::size_t>(c)];
+      const std::size_t n = column_offsets_[static_cast<std::size_t>(c) + 1] - column_offsets_[static_cast<std::size_t>(c)];
+      if (n < 2) continue;
+      // A stable counting sort over the keys that occur in the column.
+      std::size_t low = SIZE_MAX, high = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        low = std::min(low, cell_key(part[k]));
+        high = std::max(high, cell_key(part[k]));
+      }
+      scratch.starts.assign(high - low + 2, 0);
+      for (std::size_t k = 0; k < n; ++k) ++scratch.starts[cell_key(part[k]) - low + 1];
+      for (std::size_t key = 1; key < scratch.starts.size(); ++key) scratch.starts[key] += scratch.starts[key - 1];
+      scratch.sorted.resize(n);
+      for (std::size_t k = 0; k < n; ++k) scratch.sorted[scratch.starts[cell_key(part[k]) - low]++] = part[k];
+      std::copy(scratch.sorted.begin(), scratch.sorted.end(), part);
+    }
+  }
+
   /// The k-th particle in strip order (k itself when not ordered).
   std::size_t particle(std::size_t k) const { return ordered_ ? order_[k] : k; }
 
@@ -460,7 +517,8 @@ class StripSchedule {
  private:
   template <class F>
   void for_strip(int s, F& f) const {
-    for (std::size_t k = offsets_[static_cast<std::size_t>(s)]; k < offsets_[static_cast<std::size_t>(s) + 1]; ++k) f(order_[k]);
+    const std::size_t begin = offsets_[static_cast<std::size_t>(s)];
+    f(order_.data() + begin, offsets_[static_cast<std::size_t>(s) + 1] - begin);
   }
 
   // The smallest and largest first DOF of the stencils of a thread's block, per axis.
@@ -635,6 +693,7 @@ class StripSchedule {
   int width_;
   int n_strips_;
   int n_columns_;
+  int n_rows_;  // cells along y: the stride of the z-index in order_columns_by_cell's key
   // The strip of a stencil whose first x-DOF is c, min(c / width_, n_strips_ − 1), for c < the x cells: a load
   // where the division was an idiv per particle, 3 % of a 2D q = 2 step (perf).
   std::vector<int> strip_of_first_;
@@ -665,6 +724,12 @@ class StripSchedule {
   ThreadBalance grid_balance_;       // of the grid updates, from their times
   std::vector<double> clear_start_;  // the same for the clear's (clear_box)
   ThreadBalance clear_balance_;      // of the clear, from its times
+  // A thread's buffers for order_columns_by_cell.
+  struct CellScratch {
+    std::vector<std::size_t> starts;  // [key − the column's lowest + 1]: the counting sort's offsets
+    std::vector<std::size_t> sorted;  // the column's part of the order, sorted
+  };
+  std::vector<CellScratch> cell_scratch_;  // [thread]
   mutable std::vector<int> visits_;  // [thread · (n_strips_ + 1) + k]: the k-th strip a scatter of the thread visits
   std::unique_ptr<std::atomic<std::uint64_t>[]> done_;      // [strip]: its progress in the last scatter (for_each_particle)
   std::unique_ptr<TeamBarrier> barrier_;                    // the step's barriers (a pointer: the schedule moves)

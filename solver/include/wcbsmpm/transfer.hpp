@@ -27,6 +27,34 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
   for (std::size_t p = mine.begin; p < mine.end; ++p) basis.compute(particles.x_p[p], weights[p]);
 }
 
+/// Particles of a stencil run (for_each_stencil_run) that a scatter holds at most at once: a cell's in 3D
+/// (2 × 2 × 2), twice a cell's in 2D.
+inline constexpr std::size_t max_stencil_run = 8;
+
+/// f(run, count) for the runs of particles[0, n) with the same stencil
+/// (weights' first DOF): run[0, count) consecutive in that order, at most
+/// MaxRun of them. A scatter holds a run's DOF records in registers
+/// while it adds each particle's share in turn, so every DOF still gets its
+/// contributions in the order of the particles: the same doubles as one
+/// particle at a time, with one load and store of a record a run instead of a
+/// particle.
+template <std::size_t MaxRun = max_stencil_run, int Dim, int Order, class F>
+__attribute__((always_inline)) inline void for_each_stencil_run(const std::vector<ParticleWeights<Dim, Order>>& weights,
+                                                                const std::size_t* particles, std::size_t n, F&& f) {
+  const auto same_stencil = [&](const std::array<int, Dim>& a, const std::array<int, Dim>& b) {
+    bool same = true;
+    for (std::size_t k = 0; k < Dim; ++k) same &= a[k] == b[k];  // not operator==: a call of memcmp
+    return same;
+  };
+  for (std::size_t i = 0; i < n;) {
+    const std::array<int, Dim>& first = weights[particles[i]].first;
+    std::size_t j = i + 1;
+    while (j < n && j - i < MaxRun && same_stencil(weights[particles[j]].first, first)) ++j;
+    f(particles + i, j - i);
+    i = j;
+  }
+}
+
 /// Step 1–2: mass (eq. 5), momentum (numerator of eq. 6) and internal force
 /// −Σ ∇S_Ip·σ_p V_p (eq. 7) on the DOFs, and the walls that fluid touches
 /// (Grid::faces_touched_I). The body force of eq. 8,
@@ -34,58 +62,82 @@ void compute_weights(const TensorBasis<Dim, Order>& basis, const Particles<Dim>&
 /// The sums are added to those on the grid: scatter_particles_to_grid() on a
 /// cleared grid (Grid::clear), or particles_to_grid(), which clears it first.
 /// faces: the faces_touched() bits to record (SlipWalls::faces_in_contact_rule: the holding walls need none).
-template <int Dim, int Order>
+/// MaxRun: the particles that share a stencil added at once (for_each_stencil_run); any gives the same doubles.
+template <int Dim, int Order, std::size_t MaxRun = max_stencil_run>
 void scatter_particles_to_grid(const Particles<Dim>& particles, const std::vector<ParticleWeights<Dim, Order>>& weights,
                                const StripSchedule& schedule, Grid<Dim>& grid, std::uint8_t faces = 0xFF) {
   using Sums = typename Grid<Dim>::Sums;
   constexpr int f = Grid<Dim>::force_offset;
+  constexpr int s = Order + 1;
   static_assert(Grid<Dim>::momentum_offset + Dim <= f && f + 4 == Sums::RowsAtCompileTime, "[m, mv] then [f, 0…]");
   const Vec<Dim> box_size = grid.size();
   // always_inline: into the schedule's strip loop. Left to GCC, how much of a particle's work it inlined there
   // changed with the loop around it: the 3D q = 2 step took 8 % longer with the same kernels (perf: G2P + remap).
-  schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
-    // The grid's array and stride in locals of the particle: the closure lives in the caller's frame, so the
-    // compiler must assume that a store to a record changes what it captured, and would load both again for
-    // every DOF.
-    Sums* const sums_I = grid.sums_I.data();
-    const std::size_t x_stride = grid.stride(0);
-    const auto& w = weights[p];
-    // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
-    if (const std::uint8_t touched = faces & faces_touched(particles.x_p[p], particles.half_size_p[p], box_size))
-      for_each_stencil_dof(grid, w, [&](DofIndex I, double, const auto&) { grid.faces_touched_I[I] |= touched; });
-    const double m_p = particles.m_p[p];
-    const Vec<Dim> mv_p = m_p * particles.v_p[p];
-    const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
-    // Row by row: σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}), on the record's two halves,
-    // [m, 0, mv] (2D) or [m, mv] (3D), and [f, 0…]: lane by lane m += S_x S_t m_p, mv += S_x S_t m_p v_p and
-    // f −= S_x Σ_k dS_t[k] σV e_{k+1} + dS_x S_t σV e_x, the padding lanes staying +0 (S_x ≥ 0): two loads, two
-    // multiply-adds and two stores a DOF, at every order (faster than whole-record updates at q = 3:
-    // docs/roofline.md). The force's two products are summed in the order whose contraction into an FMA gives
-    // the doubles of the earlier per-field (Eigen) form at q = 1, 2; the other order changes the state checksums.
-    Lanes4 mass_momentum, sigmaV_col[Dim];
-    if constexpr (Dim == 2) {
-      mass_momentum = Lanes4{m_p, 0.0, mv_p[0], mv_p[1]};
-      for (int k = 0; k < 2; ++k) sigmaV_col[k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), 0.0, 0.0};
-    } else {
-      mass_momentum = Lanes4{m_p, mv_p[0], mv_p[1], mv_p[2]};
-      for (int k = 0; k < 3; ++k) sigmaV_col[k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), sigmaV_p(2, k), 0.0};
-    }
-    for_each_stencil_row(grid, w, [&](DofIndex I_row, double S_t, const auto& dS_t) {
-      const Lanes4 mass_momentum_row = S_t * mass_momentum;
-      const Lanes4 along_x = S_t * sigmaV_col[0];
-      Lanes4 across = dS_t[0] * sigmaV_col[1];
-      if constexpr (Dim == 3) across += dS_t[1] * sigmaV_col[2];
-      for (int a = 0; a <= Order; ++a) {
-        double* const sums = sums_I[Grid<Dim>::along_x(I_row, a, x_stride)].data();
-        const double S_x = w.S[0][a], dS_x = w.dS[0][a];
-        Lanes4 head, tail;
-        load_lanes(head, sums);
-        load_lanes(tail, sums + f);
-        head += S_x * mass_momentum_row;
-        tail -= S_x * across + dS_x * along_x;
-        store_lanes(sums, head);
-        store_lanes(sums + f, tail);
+  schedule.for_each_range([&](const std::size_t* range, std::size_t n) __attribute__((always_inline)) {
+    for_each_stencil_run<MaxRun>(weights, range, n, [&](const std::size_t* run, std::size_t count) __attribute__((always_inline)) {
+      // The grid's array and stride in locals of the run: the closure lives in the caller's frame, so the
+      // compiler must assume that a store to a record changes what it captured, and would load both again for
+      // every DOF.
+      Sums* const sums_I = grid.sums_I.data();
+      const std::size_t x_stride = grid.stride(0);
+      // Each particle's [m, 0, mv] (2D) or [m, mv] (3D) and the columns of σV, padded to four lanes.
+      Lanes4 mass_momentum[MaxRun], sigmaV_col[MaxRun][Dim];  // plain arrays: see Lanes4
+      std::uint8_t touched = 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t p = run[i];
+        // The walls this particle's extent meets, on every DOF of its stencil (SlipWalls acts on those).
+        touched |= faces & faces_touched(particles.x_p[p], particles.half_size_p[p], box_size);
+        const double m_p = particles.m_p[p];
+        const Vec<Dim> mv_p = m_p * particles.v_p[p];
+        const Mat<Dim> sigmaV_p = particles.sigma_p[p] * particles.V_p[p];
+        if constexpr (Dim == 2) {
+          mass_momentum[i] = Lanes4{m_p, 0.0, mv_p[0], mv_p[1]};
+          for (int k = 0; k < 2; ++k) sigmaV_col[i][k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), 0.0, 0.0};
+        } else {
+          mass_momentum[i] = Lanes4{m_p, mv_p[0], mv_p[1], mv_p[2]};
+          for (int k = 0; k < 3; ++k) sigmaV_col[i][k] = Lanes4{sigmaV_p(0, k), sigmaV_p(1, k), sigmaV_p(2, k), 0.0};
+        }
       }
+      const ParticleWeights<Dim, Order>& w_run = weights[run[0]];
+      if (touched)
+        for_each_stencil_dof(grid, w_run, [&](DofIndex I, double, const auto&) { grid.faces_touched_I[I] |= touched; });
+      // Row by row, the row's s records held in registers while each particle of the run adds to them:
+      // σV·∇S_Ip = dS_x·(S_t σV e_x) + S_x·(Σ_k dS_t[k] σV e_{k+1}), on the record's two halves, [m, 0, mv] (2D) or
+      // [m, mv] (3D), and [f, 0…]: lane by lane m += S_x S_t m_p, mv += S_x S_t m_p v_p and
+      // f −= S_x Σ_k dS_t[k] σV e_{k+1} + dS_x S_t σV e_x, the padding lanes staying +0 (S_x ≥ 0). The force's two
+      // products are summed in the order whose contraction into an FMA gives the doubles of the earlier per-field
+      // (Eigen) form at q = 1, 2; the other order changes the state checksums.
+      // (Unrolled by pragma: GCC left the loops over a rolled, and the records went through the stack, a
+      // store-forwarding stall each, the run form 0.80–0.86x of the particle form at q = 2 and 3.)
+      for_each_stencil_row_index<Dim, Order>(grid, grid.first_dof(w_run), [&](DofIndex I_row, int b, int c) {
+        Lanes4 head[s], tail[s];
+#pragma GCC unroll 8
+        for (int a = 0; a < s; ++a) {
+          const double* const sums = sums_I[Grid<Dim>::along_x(I_row, a, x_stride)].data();
+          load_lanes(head[a], sums);
+          load_lanes(tail[a], sums + f);
+        }
+        for (std::size_t i = 0; i < count; ++i) {
+          const ParticleWeights<Dim, Order>& w = weights[run[i]];
+          const RowFactors<Dim> row = stencil_row_factors(w, b, c);
+          const Lanes4 mass_momentum_row = row.S_t * mass_momentum[i];
+          const Lanes4 along_x = row.S_t * sigmaV_col[i][0];
+          Lanes4 across = row.dS_t[0] * sigmaV_col[i][1];
+          if constexpr (Dim == 3) across += row.dS_t[1] * sigmaV_col[i][2];
+#pragma GCC unroll 8
+          for (int a = 0; a < s; ++a) {
+            const double S_x = w.S[0][a], dS_x = w.dS[0][a];
+            head[a] += S_x * mass_momentum_row;
+            tail[a] -= S_x * across + dS_x * along_x;
+          }
+        }
+#pragma GCC unroll 8
+        for (int a = 0; a < s; ++a) {
+          double* const sums = sums_I[Grid<Dim>::along_x(I_row, a, x_stride)].data();
+          store_lanes(sums, head[a]);
+          store_lanes(sums + f, tail[a]);
+        }
+      });
     });
   });
 }
@@ -248,6 +300,41 @@ inline void scatter_remapped_momentum(const Particles<Dim>& particles, const Par
   }
 }
 
+/// Step 6, the scatter of a run of particles that share a stencil
+/// (for_each_stencil_run): scatter_remapped_momentum of each in turn, with the
+/// run's DOF records held in registers (the same doubles).
+template <int Dim, int Order>
+inline void scatter_remapped_momentum(const Particles<Dim>& particles,
+                                      const std::vector<ParticleWeights<Dim, Order>>& weights, const std::size_t* run,
+                                      std::size_t count, Grid<Dim>& grid) {
+  using Padded = typename Grid<Dim>::Padded;
+  using Record = Lanes<Grid<Dim>::padded>;  // a Padded in registers
+  constexpr int s = Order + 1;
+  Padded* const mv_bar_I = grid.mv_bar_padded_I.data();  // in locals: as in interpolate_grid_motion
+  const std::size_t x_stride = grid.stride(0);
+  Record mv_p[max_stencil_run];  // m_p [v_p, 0…]
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec<Dim> mv = particles.m_p[run[i]] * particles.v_p[run[i]];
+    if constexpr (Dim == 3)
+      mv_p[i] = Record{mv[0], mv[1], mv[2], 0.0};
+    else
+      mv_p[i] = Record{mv[0], mv[1]};
+  }
+  for_each_stencil_row_index<Dim, Order>(grid, grid.first_dof(weights[run[0]]), [&](DofIndex I_row, int b, int c) {
+    Record sum[s];
+#pragma GCC unroll 8
+    for (int a = 0; a < s; ++a) load_lanes(sum[a], mv_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)].data());
+    for (std::size_t i = 0; i < count; ++i) {
+      const ParticleWeights<Dim, Order>& w = weights[run[i]];
+      const Record mv_row = stencil_row_factors(w, b, c).S_t * mv_p[i];
+#pragma GCC unroll 8
+      for (int a = 0; a < s; ++a) sum[a] += w.S[0][a] * mv_row;
+    }
+#pragma GCC unroll 8
+    for (int a = 0; a < s; ++a) store_lanes(mv_bar_I[Grid<Dim>::along_x(I_row, a, x_stride)].data(), sum[a]);
+  });
+}
+
 /// Step 6 on the DOFs (eq. 13): v̄_I = mv̄_I / m_I, then the slip walls on
 /// v̄_I (SlipWalls::stop_remapped_velocity: the contact step 4 decided); each
 /// thread the DOFs of its box, as in update_grid_dofs(); no barrier.
@@ -292,9 +379,11 @@ template <int Dim, int Order>
 void grid_to_particles_and_remap(const std::vector<ParticleWeights<Dim, Order>>& weights, const StripSchedule& schedule,
                                  double dt, const Gate& gate, double t_new, double mass_threshold,
                                  const SlipWalls<Dim>& walls, Particles<Dim>& particles, Grid<Dim>& grid) {
-  schedule.for_each_particle([&](std::size_t p) __attribute__((always_inline)) {
-    grid_to_particle(grid, weights[p], dt, gate, t_new, walls, particles, p);
-    scatter_remapped_momentum(particles, weights[p], p, grid);
+  schedule.for_each_range([&](const std::size_t* range, std::size_t n) __attribute__((always_inline)) {
+    for_each_stencil_run(weights, range, n, [&](const std::size_t* run, std::size_t count) __attribute__((always_inline)) {
+      for (std::size_t i = 0; i < count; ++i) grid_to_particle(grid, weights[run[i]], dt, gate, t_new, walls, particles, run[i]);
+      scatter_remapped_momentum(particles, weights, run, count, grid);
+    });
   });
   remapped_velocity_on_grid(mass_threshold, walls, grid, schedule);
 }
