@@ -154,7 +154,8 @@ class Stepper {
     time_ = t;
   }
 
-  // Put the particles in the strip order of the last schedule build: each
+  // Put the particles in the strip order of the last schedule build, each column in the order of the cells
+  // (StripSchedule::order_columns_by_cell: a cell's particles one after another for the scatters' runs): each
   // particle loop then streams the particle arrays, and a thread's slab is
   // one block of them. The next build sees the particles already in order,
   // so the order stays close to the strip order. Measured (bench --scaling,

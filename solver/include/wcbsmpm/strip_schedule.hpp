@@ -68,7 +68,8 @@ class ThreadBalance {
 /// strip s writes only DOFs of x-index [s·w, s·w + 2q], so strips s and s+2
 /// never share a DOF: a DOF gets contributions from at most one even and one
 /// odd strip. Within a strip the particles go by the column their stencil
-/// starts in, then by ascending particle index. Every DOF receives its
+/// starts in, then by ascending particle index (which the stepper's sort
+/// leaves in cell order within a column: order_columns_by_cell). Every DOF receives its
 /// contributions in the same order (the even strip's particles, then the odd
 /// strip's, each in that order) whatever the thread count, so results are
 /// bit-identical for any number of threads.
