@@ -178,7 +178,9 @@ std::string context_text(const json& s) {
   std::string load;
   if (c["load_avg"].is_array())
     for (const auto& v : c["load_avg"]) load += (load.empty() ? "" : ", ") + num(v, "{:.2f}");
-  return fmt::format("measured {} on {} CPUs at {} MHz, load average {}", c["date"].is_string() ? c["date"].get<std::string>() : "?",
+  // mhz_per_cpu is Google Benchmark's reading of the CPU's nominal clock (/proc/cpuinfo), which on a VM is the
+  // host's base frequency, not the clock the kernels ran at: said so, not presented as the clock.
+  return fmt::format("measured {} on {} CPUs, nominal clock {} MHz, load average {}", c["date"].is_string() ? c["date"].get<std::string>() : "?",
                      num(c["num_cpus"], "{:.0f}"), num(c["mhz_per_cpu"], "{:.0f}"), load.empty() ? "?" : load);
 }
 

@@ -104,6 +104,16 @@ TEST(RooflineSection, FigureDataHoldsEveryPointAndBothRoofs) {
   EXPECT_EQ(files[1].second, "peak = 40\nbw = 20\n");
 }
 
+// Google Benchmark's mhz_per_cpu is the nominal clock (/proc/cpuinfo: on a VM, the host's base frequency), not the
+// clock the kernels ran at; the section's header says so instead of "at 2096 MHz".
+TEST(RooflineSection, TheHeaderCallsTheCpusClockNominal) {
+  const json document = {{"roofline", r::roofline_from_benchmark(fixture())}};
+  for (const std::string& text : {r::roofline_markdown(document), r::roofline_html(document)}) {
+    EXPECT_NE(text.find("nominal clock 2096 MHz"), std::string::npos) << text.substr(0, 400);
+    EXPECT_EQ(text.find("at 2096 MHz"), std::string::npos);
+  }
+}
+
 TEST(RooflineSection, WithoutAPeakOrAKernelItIsNotMeasured) {
   json b = fixture();
   b["benchmarks"].erase(b["benchmarks"].begin() + 1);  // no triad
