@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
       "for free-surface flow, as published for dam-break flow (Appl. Math. Mech. 44, 2023).\n\n"
       "Exit status: 0 success; {} bad input (one line on stderr names file, key, value, expectation);\n"
       "{} the run went non-finite, left the box or left the density bounds (outputs so far kept,\n"
-      "manifest.json status \"failed\"); {} interrupted by SIGINT/SIGTERM (status \"interrupted\").",
+      "manifest.json status \"failed\"); {} interrupted by SIGINT/SIGTERM or stopped by --stop-at-step\n"
+      "(status \"interrupted\", checkpoint.bin written).",
       WCBSMPM_VERSION, WCBSMPM_GIT_HASH, exit_bad_input, exit_run_failed, exit_interrupted)};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(WCBSMPM_VERSION) + " " + WCBSMPM_GIT_HASH);
@@ -80,6 +81,12 @@ int main(int argc, char** argv) {
       ->take_all();
   run->add_option("--threads", threads, "OpenMP threads (results are bit-identical for any count)")->check(CLI::Range(1, 1024));
   run->add_flag("--quiet", quiet, "no progress line");
+  long long stop_at_step = 0;
+  run->add_option("--stop-at-step", stop_at_step,
+                  "stop after step N (counted from t = 0) as SIGINT does: the outputs due, checkpoint.bin, exit\n"
+                  "status 3; continue with --restart (e.g. to split a run under a batch queue's time limit).\n"
+                  "A run that ends before step N completes as usual")
+      ->check(CLI::PositiveNumber);
 
   wcbsmpm::CostBenchmarkOptions bench_options;
   std::string bench_out = "bench";
@@ -293,7 +300,7 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const auto summary = wcbsmpm::run_case(config, {out_dir, threads, quiet, command_line, restart});
+    const auto summary = wcbsmpm::run_case(config, {out_dir, threads, quiet, command_line, restart, stop_at_step});
     wcbsmpm::log::info(fmt::format("done: {} steps to t = {:.6g} s, {} particles, {:.4f} ms/step, {:.1f} s wall; outputs in {}",
                                    summary.n_steps, summary.end_time_s, summary.n_particles, summary.ms_per_step,
                                    summary.wall_time_s, out_dir));

@@ -272,6 +272,9 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
                               make_gate(config), config.relative_mass_threshold, checks, make_wall_contacts(config));
   const auto& state = stepper.particles();
   if (restarting) stepper.restore_clock(progress.time, progress.clock_error, progress.n_steps);
+  if (options.stop_at_step > 0 && options.stop_at_step <= stepper.n_steps())
+    throw CaseError(fmt::format("--stop-at-step {}: the checkpoint is already at step {}; give a later step",
+                                options.stop_at_step, stepper.n_steps()));
 
   const std::filesystem::path out = options.out_dir;
   prepare_output_folder(out, restarting);
@@ -326,27 +329,24 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
     if (fastest >= 0.0) schedule.max_cfl_seen = std::max(schedule.max_cfl_seen, dt * (c0 + fastest) / h_min);
     return dt;
   };
-  // After each step, on one thread while the others wait (Stepper::step_while): the wall pressure, a failure or an
-  // interrupt (which end the run with RunFailure), the samples, snapshots and progress line due; then the next Δt.
+  // After each step, on one thread while the others wait (Stepper::step_while): the wall pressure; a failure (which
+  // ends the run with RunFailure); the samples and snapshots due; an interrupt (RunFailure too); the progress line;
+  // then the next Δt. An interrupt is taken after the outputs due at its step, so that the checkpoint holds them: a
+  // restart takes its first outputs after its first step, and one due at the checkpoint's step would come late.
   auto after_step = [&]() -> double {
     if (!stepper.failure().failed)
       pressure.after_step(stepper.grid(), gravity, dt, stepper.mass_threshold(), stepper.time());
-
-    if (stepper.failure().failed || stop_requested) {
-      const bool interrupted = !stepper.failure().failed;
-      std::string reason;
-      if (interrupted) {
-        reason = write_interrupt_checkpoint(out, config, stepper, schedule, probes, pressure, index);
-        manifest["checkpoint"] = (out / "checkpoint.bin").string();
-      } else {
-        reason = record_failure(out, stepper);
-        sample();  // the failed state, for inspection
-      }
+    auto stop = [&](const std::string& status, const std::string& reason) {
       probes.abandon();
       pressure.abandon();
       manifest["n_steps"] = stepper.n_steps();
-      finish_manifest(manifest, out, index, interrupted ? "interrupted" : "failed", reason);
-      throw RunFailure(reason, interrupted);
+      finish_manifest(manifest, out, index, status, reason);
+      throw RunFailure(reason, status == "interrupted");
+    };
+    if (stepper.failure().failed) {
+      const std::string reason = record_failure(out, stepper);
+      sample();  // the failed state, for inspection
+      stop("failed", reason);
     }
 
     if (stepper.time() >= schedule.next_sample * config.output_interval_s - 0.5 * dt) {
@@ -354,6 +354,14 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       while (stepper.time() >= schedule.next_sample * config.output_interval_s - 0.5 * dt) ++schedule.next_sample;
     }
     if (schedule.snapshot_due(config, stepper.time(), 0.5 * dt)) snapshot();
+
+    const bool stop_step_reached = options.stop_at_step > 0 && stepper.n_steps() >= options.stop_at_step;
+    if (stop_requested || stop_step_reached) {
+      std::string reason = write_interrupt_checkpoint(out, config, stepper, schedule, probes, pressure, index);
+      if (!stop_requested) reason = fmt::format("stopped after step {} (--stop-at-step): {}", options.stop_at_step, reason);
+      manifest["checkpoint"] = (out / "checkpoint.bin").string();
+      stop("interrupted", reason);
+    }
 
     if (!options.quiet && (stepper.n_steps() & 255) == 0) {
       const auto now = clock::now();

@@ -1,4 +1,4 @@
-// SIGINT mid-run checkpoints and exits 3; --restart continues to a bit-identical probes.csv and pressure.csv. A blow-up stops cleanly.
+// SIGINT (or --stop-at-step) mid-run checkpoints and exits 3; --restart continues to a bit-identical probes.csv and pressure.csv. A blow-up stops cleanly.
 #include "reference_table.hpp"
 
 #include <gtest/gtest.h>
@@ -48,11 +48,22 @@ int wait_exit(pid_t pid) {
 
 // On two threads the run's steps share one parallel region, and the checkpoint, the failure record and the
 // RunFailure that ends the run happen between two steps inside it (Stepper::step_while).
-std::vector<std::string> run_args(const fs::path& out, const std::string& threads) {
+std::vector<std::string> run_args(const fs::path& out, const std::string& threads,
+                                  const std::string& end_s = WCBSMPM_RUN_END_S) {
   return {WCBSMPM_CLI, "run", std::string(WCBSMPM_CASES_DIR) + "/dambreak_lobovsky_h300.toml", "--out", out.string(),
           "--quiet", "--threads", threads, "--set", "domain.cell=0.04",
-          "--set", std::string("time.end=") + WCBSMPM_RUN_END_S, "--set", "output.vtu_dt=0.05",
+          "--set", "time.end=" + end_s, "--set", "output.vtu_dt=0.05",
           "--set", "output.snapshot_times=[]"};
+}
+
+std::vector<std::string> restart_args(const fs::path& out, const std::string& threads) {
+  return {WCBSMPM_CLI, "run", "--restart", (out / "checkpoint.bin").string(), "--out", out.string(), "--quiet",
+          "--threads", threads};
+}
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
 }
 
 // The parameter: the thread count, as --threads takes it.
@@ -96,12 +107,46 @@ TEST_P(Interrupt, CheckpointAndRestartReproduceTheUninterruptedRunBitForBit) {
   EXPECT_LT(std::count(partial.begin(), partial.end(), '\n'), n_rows) << "interrupted too late to test anything";
   EXPECT_EQ(expected.compare(0, partial.size(), partial), 0) << "rows before the interrupt differ";
 
-  ASSERT_EQ(wait_exit(spawn({WCBSMPM_CLI, "run", "--restart", (cut / "checkpoint.bin").string(), "--out", cut.string(),
-                             "--quiet", "--threads", threads()})),
-            0);
+  ASSERT_EQ(wait_exit(spawn(restart_args(cut, threads()))), 0);
   EXPECT_TRUE(slurp(cut / "probes.csv") == expected) << "restarted probes.csv differs from the uninterrupted run";
   // Its means over the sampling interval too: the checkpoint keeps the sums of the interrupted interval.
   EXPECT_TRUE(slurp(cut / "pressure.csv") == expected_pressure) << "restarted pressure.csv differs";
+}
+
+// A SIGINT lands at a random step: one that takes a probe row is one in 200 here (output.dt / Δt), too rare for the
+// test above to catch. --stop-at-step stops at a chosen one, as SIGINT does. Step 5000 (t = 0.05 s) takes a probe
+// row and a snapshot (output.dt = 2 ms, vtu_dt = 50 ms, Δt = 10 µs); the restart stops again one step later, where
+// nothing is due, then runs to the end. Seen to fail with the checkpoint taken before the step's outputs: the row
+// and the snapshot of t = 0.05 s came after the last restart's first step, at t = 0.05002 s.
+TEST_P(Interrupt, StopsAtAStepThatTakesOutputsAndRestartsToTheUninterruptedRun) {
+  const fs::path base = fs::path(WCBSMPM_RUNS_DIR) / ("stop_at_step_" + threads() + "threads");
+  fs::remove_all(base);
+  const fs::path whole = base / "whole", cut = base / "cut";
+  const std::string end_s = "0.06";  // 6000 steps: past step 5001 and the next row, short for the sanitizer build
+  ASSERT_EQ(wait_exit(spawn(run_args(whole, threads(), end_s))), 0);
+
+  ASSERT_EQ(wait_exit(spawn(with(run_args(cut, threads(), end_s), {"--stop-at-step", "5000"}))), 3);
+  std::ifstream manifest_in(cut / "manifest.json");
+  const auto manifest = nlohmann::json::parse(manifest_in);
+  EXPECT_EQ(manifest["status"], "interrupted");
+  EXPECT_EQ(manifest["n_steps"], 5000);
+  EXPECT_NE(manifest["failure"].get<std::string>().find("stopped after step 5000"), std::string::npos);
+  const auto partial = wcbsmpm::verification::read_column((cut / "probes.partial.csv").string(), "t");
+  ASSERT_FALSE(partial.empty());
+  EXPECT_NEAR(partial.back(), 0.05, 1e-9) << "the row due at the stop's step is in the checkpoint's rows";
+  EXPECT_TRUE(fs::exists(cut / "snapshots/particles_000005000.vtu")) << "the snapshot due at the stop's step";
+
+  // A stop at or before the checkpoint's step is bad input, and leaves the checkpoint as it was.
+  const std::string checkpoint = slurp(cut / "checkpoint.bin");
+  EXPECT_EQ(wait_exit(spawn(with(restart_args(cut, threads()), {"--stop-at-step", "5000"}))), 1);
+  EXPECT_TRUE(slurp(cut / "checkpoint.bin") == checkpoint);
+
+  ASSERT_EQ(wait_exit(spawn(with(restart_args(cut, threads()), {"--stop-at-step", "5001"}))), 3);
+  ASSERT_EQ(wait_exit(spawn(restart_args(cut, threads()))), 0);
+  EXPECT_TRUE(slurp(cut / "probes.csv") == slurp(whole / "probes.csv")) << "restarted probes.csv differs";
+  EXPECT_TRUE(slurp(cut / "pressure.csv") == slurp(whole / "pressure.csv")) << "restarted pressure.csv differs";
+  EXPECT_TRUE(slurp(cut / "particles.pvd") == slurp(whole / "particles.pvd")) << "the snapshots differ in time or name";
+  EXPECT_TRUE(slurp(cut / "snapshots/particles_000005000.vtu") == slurp(whole / "snapshots/particles_000005000.vtu"));
 }
 
 TEST_P(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {

@@ -15,6 +15,7 @@ struct RunOptions {
   bool quiet = false;
   std::string command_line;  ///< recorded in the manifest
   std::filesystem::path restart_from;  ///< a checkpoint to continue from (empty: a new run)
+  long long stop_at_step = 0;  ///< after this step (counted from t = 0), stop as an interrupt does; 0: never
 };
 
 struct RunSummary {
