@@ -26,6 +26,8 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <tuple>
+#include <utility>
 
 namespace wcbsmpm {
 namespace {
@@ -216,7 +218,11 @@ std::vector<Measurement> measure(const CaseConfig& config, const std::vector<int
     row.ms_per_step_first_window = window_ms[i].empty() ? no_window : window_ms[i].front();
     row.ms_per_step_last_window = window_ms[i].empty() ? no_window : window_ms[i].back();
     row.ms_per_step = no_window;
-    if (!window_ms[i].empty()) row.ms_per_step = median(window_ms[i]);
+    row.ms_per_step_low = row.ms_per_step_high = no_window;
+    if (!window_ms[i].empty()) {
+      row.ms_per_step = median(window_ms[i]);
+      std::tie(row.ms_per_step_low, row.ms_per_step_high) = median_interval(window_ms[i]);
+    }
     if (i == serial_index && independent_rounds > 0) row.independent_speedup = 1.0;  // itself, by definition
     if (!independent_speedups[i].empty()) row.independent_speedup = median(independent_speedups[i]);
     row.ns_per_particle_step = 1e6 * row.ms_per_step / static_cast<double>(row.n_particles);
@@ -286,6 +292,22 @@ std::string conditions_header(const BenchConditions& c) {
 }
 
 }  // namespace
+
+std::pair<double, double> median_interval(std::vector<double> values) {
+  const auto n = static_cast<long long>(values.size());
+  if (n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::sort(values.begin(), values.end());
+  long long k = 1;
+  double at_most_j = 0.0;  // P(B ≤ j), summed term by term (in logs: 2^−n underflows past 1074 values)
+  for (long long j = 0; j < n; ++j) {
+    at_most_j += std::exp(std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(j) + 1.0) -
+                          std::lgamma(static_cast<double>(n - j) + 1.0) - static_cast<double>(n) * std::log(2.0));
+    if (2.0 * at_most_j > 0.05) break;
+    k = j + 1;  // coverage 1 − 2 P(B < k) ≥ 95 %
+  }
+  k = std::min(k, (n + 1) / 2);
+  return {values[static_cast<std::size_t>(k - 1)], values[static_cast<std::size_t>(n - k)]};
+}
 
 std::string source_cases_dir() { return WCBSMPM_CASES_DIR; }
 
@@ -387,19 +409,24 @@ std::string cost_table_csv(const std::vector<CostRow>& rows, const BenchConditio
       "1-thread window (median over the rounds): what the machine gave that many threads of this work, nothing "
       "shared and nothing to wait for; 1 on 1 thread; empty when not measured (no 1-thread row, no other "
       "thread count, or --no-independent-runs)\n"
+      "# ms_per_step_low, ms_per_step_high: the windows' order statistics around their median that cover the "
+      "median of their distribution with probability >= 95 % (distribution-free; the windows' range below 6 "
+      "windows): the timing's scatter, for judging a ratio of two rows near a bound\n"
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
       "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,"
-      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup\n";
+      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup,"
+      "ms_per_step_low,ms_per_step_high\n";
   for (const auto& r : rows)
     text += fmt::format(
         "{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4g},{:.4g},{},{:.4g},{:016x},{:.4f},{:.4f},{:.4f},{},{},"
-        "{},{}\n",
+        "{},{},{:.6g},{:.6g}\n",
         r.dim,
         r.order, r.cell_m, r.n_particles, r.n_dofs, r.threads, r.steps, r.ms_per_step, r.ms_per_step_mean,
         r.ms_per_step_first_window, r.ms_per_step_last_window, r.ns_per_particle_step, r.rss_start_mib,
         r.rss_end_mib, r.paper_ms, r.paper_ms > 0.0 ? r.paper_ms / r.ms_per_step : 0.0, r.state_checksum,
         r.wait_fraction_max, r.wait_fraction_mean, r.grid_update_fraction, r.failure.empty() ? "ok" : "failed", r.failure.empty() ? "" : fmt::format("{:.6g}", r.failed_at_s),
-        r.failure, std::isnan(r.independent_speedup) ? "" : fmt::format("{:.4f}", r.independent_speedup));
+        r.failure, std::isnan(r.independent_speedup) ? "" : fmt::format("{:.4f}", r.independent_speedup),
+        r.ms_per_step_low, r.ms_per_step_high);
   return text;
 }
 

@@ -60,6 +60,21 @@ std::string failed_rows_note(const std::vector<BenchRow>& rows, int dim, double 
   return note.empty() ? note : "; not judged: " + note;
 }
 
+/// The ratio of two rows' medians, upper / lower, and the interval their windows' intervals give it,
+/// [low_u / high_l, high_u / low_l]: it covers the ratio of the two windows' distributions' medians whenever
+/// both intervals cover theirs (probability ≥ 95 % each, BenchRow::ms_low). The point when either row has
+/// no interval (an older bench.csv).
+struct RatioInterval {
+  double low, high;
+  bool measured;
+};
+RatioInterval ratio_interval(const BenchRow& upper, const BenchRow& lower) {
+  const double r = upper.ms_per_step / lower.ms_per_step;
+  if (std::isnan(upper.ms_low) || std::isnan(upper.ms_high) || std::isnan(lower.ms_low) || std::isnan(lower.ms_high))
+    return {r, r, false};
+  return {upper.ms_low / lower.ms_high, upper.ms_high / lower.ms_low, true};
+}
+
 /// Least-squares slope of log y against log x.
 double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
@@ -104,7 +119,10 @@ json claim_c5(const std::vector<BenchRow>& rows) {
              fmt::format("From bench.csv (wcbsmpm bench, serial, median ms per step): at each Δ, every ratio "
                          "ms(q+1)/ms(q) for q = 1→2 and 2→3 lies in [{:.2f}, {:.2f}] — the span of the paper's own "
                          "Table 1 ratios (1.27–1.72). Judged on the 3D one-cell-thick rows (the paper's set-up), 2D "
-                         "reported; a row whose run failed is named, not judged. Judged by wcbsmpm-report (wcbsmpm-validate has no cost input).",
+                         "reported; a row whose run failed is named, not judged. Each ratio is judged with its timing "
+                         "scatter, the interval the two rows' windows give it (bench.csv ms_per_step_low and _high, "
+                         "each covering its median with probability ≥ 95 %): inside the band, PASS; outside it, FAIL; "
+                         "holding an edge, INCONCLUSIVE. Judged by wcbsmpm-report (wcbsmpm-validate has no cost input).",
                          tol::order_ratio_low, tol::order_ratio_high)},
             {"source", "wcbsmpm-report from bench/bench.csv"},
             {"checks", json::array()}};
@@ -115,22 +133,34 @@ json claim_c5(const std::vector<BenchRow>& rows) {
     std::vector<double> ratios, paper_ratios;
     std::string detail;
     bool ok = true;
+    bool outside = false;  // a ratio's whole interval outside the band
+    json intervals = json::array();
     for (int q = 1; orders.count(q) && orders.count(q + 1); ++q) {
-      const double r = orders.at(q + 1)->ms_per_step / orders.at(q)->ms_per_step;
+      const BenchRow &lower = *orders.at(q), &upper = *orders.at(q + 1);
+      const double r = upper.ms_per_step / lower.ms_per_step;
       ratios.push_back(r);
-      const double pr = orders.at(q)->paper_ms > 0 ? orders.at(q + 1)->paper_ms / orders.at(q)->paper_ms : NAN;
+      const double pr = lower.paper_ms > 0 ? upper.paper_ms / lower.paper_ms : NAN;
       paper_ratios.push_back(pr);
-      ok = ok && r >= tol::order_ratio_low && r <= tol::order_ratio_high;
-      detail += fmt::format("{}q{}→q{}: {:.3f}/{:.3f} ms = ×{:.2f}{}", detail.empty() ? "" : "; ", q, q + 1,
-                            orders.at(q + 1)->ms_per_step, orders.at(q)->ms_per_step, r,
+      const RatioInterval span = ratio_interval(upper, lower);
+      intervals.push_back({span.low, span.high});
+      ok = ok && span.low >= tol::order_ratio_low && span.high <= tol::order_ratio_high;
+      outside = outside || span.high < tol::order_ratio_low || span.low > tol::order_ratio_high;
+      detail += fmt::format("{}q{}→q{}: {:.3f}/{:.3f} ms = ×{:.2f}{}{}", detail.empty() ? "" : "; ", q, q + 1,
+                            upper.ms_per_step, lower.ms_per_step, r,
+                            span.measured ? fmt::format(" (×{:.3f}–{:.3f} over the windows)", span.low, span.high) : "",
                             std::isnan(pr) ? "" : fmt::format(" (paper ×{:.2f})", pr));
     }
-    k["verdict"] = ratios.empty() ? "INCONCLUSIVE" : verdict_name(ok ? 1 : -1);
+    // PASS: every ratio inside the band with its timing scatter; FAIL: one outside it with its scatter; else
+    // a ratio within its scatter of an edge, which one bench run cannot place (INCONCLUSIVE).
+    k["verdict"] = ratios.empty() ? "INCONCLUSIVE" : verdict_name(ok ? 1 : outside ? -1 : 0);
+    if (!ratios.empty() && !ok && !outside)
+      detail += fmt::format("; within the timings' scatter of the band [{:.2f}, {:.2f}]", tol::order_ratio_low,
+                            tol::order_ratio_high);
     k["detail"] = (ratios.empty() ? "fewer than two consecutive orders measured" : detail) +
                   failed_rows_note(rows, dim, cell);
     json paper_json = json::array();
     for (const double pr : paper_ratios) paper_json.push_back(std::isnan(pr) ? json(nullptr) : json(pr));
-    k["numbers"] = {{"ratios_q_to_q_plus_1", ratios}, {"paper_ratios", paper_json},
+    k["numbers"] = {{"ratios_q_to_q_plus_1", ratios}, {"ratio_intervals", intervals}, {"paper_ratios", paper_json},
                     {"band", {tol::order_ratio_low, tol::order_ratio_high}}};
     // Reported beside the serial ratios, never judged: only when bench.csv has the multi-thread rows.
     if (ck == cell_key(reported_speedup_cell_m)) {

@@ -11,7 +11,8 @@
 namespace wcbsmpm::report {
 
 namespace cost_tolerance {
-/// C5 "about 1.5× per order": every measured ratio ms(q+1)/ms(q) at one Δ lies in this band. It spans
+/// C5 "about 1.5× per order": every measured ratio ms(q+1)/ms(q) at one Δ lies in this band, with its timing
+/// scatter (the interval of the two rows' window intervals; within the scatter of an edge: INCONCLUSIVE). It spans
 /// the ratios of the paper's own Table 1 (1.27 to 1.72 over its nine entries), i.e. what the paper itself
 /// calls "about 1.5×", widened to round numbers.
 inline constexpr double order_ratio_low = 1.25;

@@ -48,12 +48,16 @@ std::vector<BenchRow> read_bench_csv(const fs::path& path) {
   const auto dim = col("dim"), order = col("order"), cell = col("cell"), particles = col("n_particles"),
              dofs = col("n_dofs"), threads = col("threads"), steps = col("steps"), paper = col("paper_ms");
   const auto ms = timing("ms_per_step"), mean = timing("ms_per_step_mean"), failed_at = timing("failed_at_s");
+  // Newer bench.csv only: the windows' interval of each median.
+  const bool has_interval = verification::has_column(p, "ms_per_step_low") && verification::has_column(p, "ms_per_step_high");
+  const auto low = has_interval ? timing("ms_per_step_low") : std::vector<double>(dim.size(), NAN);
+  const auto high = has_interval ? timing("ms_per_step_high") : std::vector<double>(dim.size(), NAN);
   const auto status = verification::read_text_column(p, "status");
   const auto failure = verification::read_text_column(p, "failure");
   std::vector<BenchRow> rows(dim.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     rows[i] = {static_cast<int>(dim[i]), static_cast<int>(order[i]), cell[i], particles[i], dofs[i],
-               static_cast<int>(threads[i]), steps[i], ms[i], mean[i], paper[i], "", 0.0};
+               static_cast<int>(threads[i]), steps[i], ms[i], mean[i], paper[i], "", 0.0, low[i], high[i]};
     if (status[i] == "ok") continue;
     if (status[i] != "failed" || failure[i].empty() || std::isnan(failed_at[i]))
       throw std::runtime_error(p + ": data row " + std::to_string(i + 1) + ": status '" + status[i] +

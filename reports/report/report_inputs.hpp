@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -37,6 +38,10 @@ struct BenchRow {
   /// stopped at the step that failed and the timings are those of the steps before it (NaN if none).
   std::string failure;
   double failed_at_s = 0.0;       ///< simulated time of the step that failed (when failure is set)
+  /// ms_per_step_low and _high: the windows' interval of the median (the timing's scatter); NaN when the
+  /// bench.csv predates them or the row has no window.
+  double ms_low = std::nan("");
+  double ms_high = std::nan("");
   bool ok() const { return failure.empty(); }
 };
 

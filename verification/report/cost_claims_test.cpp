@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,71 @@ TEST(CostClaimsFromBenchCsv, TheFailedRowIsNamedAndNotJudged) {
   EXPECT_EQ(slopes["numbers"]["q3"]["cells"].size(), 2u);
   EXPECT_NEAR(slopes["numbers"]["q3"]["slope"].get<double>(), 1.0, 1e-4);  // 6-digit ms
   EXPECT_NE(slopes["detail"].get<std::string>().find(named), std::string::npos) << slopes["detail"];
+}
+
+/// table_with_a_failed_row's rows, none failed, with the Δ = 0.02 m q = 2 and 3 rows scaled so that q1→q2 is
+/// ×`ratio` (q2→q3 stays ×1.5), and every row's window interval (ms_per_step_low, _high) ±`scatter` of its ms.
+std::vector<r::BenchRow> rows_with_q2_ratio(double ratio, double scatter, const std::string& name) {
+  auto rows = table_with_a_failed_row();
+  rows.back().failure.clear();
+  rows.back().ms_per_step /= 0.4;
+  for (auto& row : rows)
+    if (row.cell_m == 0.02 && row.order > 1) row.ms_per_step *= ratio / 1.5;
+  for (auto& row : rows) {
+    row.ms_per_step_low = row.ms_per_step * (1.0 - scatter);
+    row.ms_per_step_high = row.ms_per_step * (1.0 + scatter);
+  }
+  return through_bench_csv(rows, name);
+}
+
+// C5's band ends at ×1.80. A ratio whose interval from the two rows' window intervals holds the edge cannot be
+// placed on either side by this bench run: INCONCLUSIVE, where its point value alone flipped PASS and FAIL
+// between runs (3D Δ = 0.02 m, q1→q2 ×1.77–1.81 in twelve runs of one binary, each ±1.2–1.4 % over its windows).
+TEST(CostClaimsFromBenchCsv, ARatioWithinItsTimingScatterOfTheBandEdgeIsInconclusive) {
+  const json c5 = r::claim_c5(rows_with_q2_ratio(1.79, 0.01, "edge"));
+  const json& k = check_of(c5, "3D, Δ = 0.02 m");
+  EXPECT_EQ(k["verdict"], "INCONCLUSIVE") << k.dump();
+  EXPECT_NE(k["detail"].get<std::string>().find("within the timings' scatter"), std::string::npos) << k.dump();
+  const auto interval = k["numbers"]["ratio_intervals"][0];
+  // bench.csv keeps 6 significant digits: each of the four timings within 5e-7 of its value, relative.
+  EXPECT_NEAR(interval[0].get<double>(), 1.79 * 0.99 / 1.01, 4 * 5e-7 * 1.83);
+  EXPECT_NEAR(interval[1].get<double>(), 1.79 * 1.01 / 0.99, 4 * 5e-7 * 1.83);
+  EXPECT_EQ(c5["verdict"], "INCONCLUSIVE");  // the other cells pass
+}
+
+TEST(CostClaimsFromBenchCsv, ARatioInsideOrOutsideTheBandWithItsScatterIsJudged) {
+  // The same ratio with a tenth of the scatter: inside the band, with room.
+  EXPECT_EQ(check_of(r::claim_c5(rows_with_q2_ratio(1.79, 0.001, "inside")), "3D, Δ = 0.02 m")["verdict"], "PASS");
+  // Outside it by more than the scatter: ×1.86, ×1.82–1.90 with ±1 % on each row.
+  EXPECT_EQ(check_of(r::claim_c5(rows_with_q2_ratio(1.86, 0.01, "outside")), "3D, Δ = 0.02 m")["verdict"], "FAIL");
+}
+
+TEST(CostClaimsFromBenchCsv, ABenchCsvWithoutTheIntervalsIsJudgedOnTheMediansAlone) {
+  // An older bench.csv: no ms_per_step_low or _high column. ×1.79 is then inside the band, as it was judged.
+  auto rows = table_with_a_failed_row();
+  rows.back().failure.clear();
+  rows.back().ms_per_step /= 0.4;
+  for (auto& row : rows)
+    if (row.cell_m == 0.02 && row.order > 1) row.ms_per_step *= 1.79 / 1.5;
+  const fs::path path = fs::temp_directory_path() / "wcbsmpm_cost_claims_test_old.csv";
+  std::string csv = wcbsmpm::cost_table_csv(rows, {"0123456789ab", "2 cores (test)", "0 0 0", "0 0 0", "", ""});
+  // Cut the two last columns from the header and every row.
+  std::string old_csv;
+  std::istringstream lines(csv);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind('#', 0) != 0)
+      for (int cut = 0; cut < 2; ++cut) line.erase(line.rfind(','));
+    old_csv += line + "\n";
+  }
+  ASSERT_EQ(old_csv.find(",ms_per_step_low"), std::string::npos);
+  std::ofstream(path) << old_csv;
+  const auto read = r::read_bench_csv(path);
+  fs::remove(path);
+  ASSERT_TRUE(std::isnan(read[0].ms_low));
+  const json c5 = r::claim_c5(read);
+  const json& k = check_of(c5, "3D, Δ = 0.02 m");
+  EXPECT_EQ(k["verdict"], "PASS") << k.dump();
+  EXPECT_EQ(k["numbers"]["ratio_intervals"][0][0].get<double>(), k["numbers"]["ratios_q_to_q_plus_1"][0].get<double>());
 }
 
 TEST(CostClaimsFromBenchCsv, TheSameTimingsJudgedAsIfTheRunHadNotFailedFailBothClaims) {

@@ -136,17 +136,25 @@ TEST(ReportMetrics, ClaimsJudgedByTheValidationToolAreCopiedUnchanged) {
 }
 
 /// bench.csv rows as (dim, order, cell) → ms per step, read independently of the report tool.
-std::map<std::tuple<int, int, long long>, double> bench_ms() {
+/// A serial bench.csv row's median and its windows' interval (ms_per_step_low, _high).
+struct BenchTiming {
+  double ms, low, high;
+};
+
+std::map<std::tuple<int, int, long long>, BenchTiming> bench_ms() {
   const std::string p = (rt::report_dir() / "bench" / "bench.csv").string();
   const auto dim = v::read_column(p, "dim"), order = v::read_column(p, "order"), cell = v::read_column(p, "cell"),
-             ms = v::read_column(p, "ms_per_step"), threads = v::read_column(p, "threads");
-  std::map<std::tuple<int, int, long long>, double> m;
+             ms = v::read_column(p, "ms_per_step"), threads = v::read_column(p, "threads"),
+             low = v::read_column(p, "ms_per_step_low"), high = v::read_column(p, "ms_per_step_high");
+  std::map<std::tuple<int, int, long long>, BenchTiming> m;
   for (std::size_t i = 0; i < dim.size(); ++i)
-    if (threads[i] == 1) m[{static_cast<int>(dim[i]), static_cast<int>(order[i]), std::llround(cell[i] * 1e9)}] = ms[i];
+    if (threads[i] == 1)
+      m[{static_cast<int>(dim[i]), static_cast<int>(order[i]), std::llround(cell[i] * 1e9)}] = {ms[i], low[i], high[i]};
   return m;
 }
 
 TEST(ReportMetrics, CostClaimC5RatiosAreThoseOfBenchCsvAndTheVerdictFollowsTheBand) {
+  namespace band = wcbsmpm::report::cost_tolerance;
   const auto ms = bench_ms();
   const json& c5 = metrics()["claims"][4];
   ASSERT_EQ(c5["id"], "C5");
@@ -159,19 +167,25 @@ TEST(ReportMetrics, CostClaimC5RatiosAreThoseOfBenchCsvAndTheVerdictFollowsTheBa
     const double cell = std::stod(scope.substr(scope.find("= ") + 2));
     const auto& ratios = k["numbers"]["ratios_q_to_q_plus_1"];
     ASSERT_EQ(ratios.size(), 2u);
-    bool in_band = true;
+    bool inside = true, outside = false;
     for (int q = 1; q <= 2; ++q) {
-      const double expected = ms.at({dim, q + 1, std::llround(cell * 1e9)}) / ms.at({dim, q, std::llround(cell * 1e9)});
+      const BenchTiming& lower = ms.at({dim, q, std::llround(cell * 1e9)});
+      const BenchTiming& upper = ms.at({dim, q + 1, std::llround(cell * 1e9)});
+      const double expected = upper.ms / lower.ms;
       // bench.csv prints 6 significant digits; the ratio of two such numbers agrees to ~1e-5.
       EXPECT_NEAR(ratios[q - 1].get<double>(), expected, 1e-5 * expected);
-      in_band = in_band && expected >= wcbsmpm::report::cost_tolerance::order_ratio_low &&
-                expected <= wcbsmpm::report::cost_tolerance::order_ratio_high;
+      // The ratio's interval from the two rows' window intervals, judged against the band.
+      const double low = upper.low / lower.high, high = upper.high / lower.low;
+      EXPECT_NEAR(k["numbers"]["ratio_intervals"][q - 1][0].get<double>(), low, 1e-5 * low);
+      EXPECT_NEAR(k["numbers"]["ratio_intervals"][q - 1][1].get<double>(), high, 1e-5 * high);
+      inside = inside && low >= band::order_ratio_low && high <= band::order_ratio_high;
+      outside = outside || high < band::order_ratio_low || low > band::order_ratio_high;
     }
-    EXPECT_EQ(k["verdict"], in_band ? "PASS" : "FAIL");
+    EXPECT_EQ(k["verdict"], inside ? "PASS" : outside ? "FAIL" : "INCONCLUSIVE");
     if (k["counts"].get<bool>()) {
       EXPECT_EQ(dim, 3);
-      any_fail = any_fail || !in_band;
-      all_pass = all_pass && in_band;
+      any_fail = any_fail || outside;
+      all_pass = all_pass && inside;
     }
   }
   EXPECT_EQ(c5["verdict"], any_fail ? "FAIL" : all_pass ? "PASS" : "INCONCLUSIVE");

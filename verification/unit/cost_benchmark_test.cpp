@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -150,10 +151,40 @@ TEST(BenchCsv, KeepsTheColumnsUsersReadInTheirOrder) {
   const std::string columns =
       "dim,order,cell,n_particles,n_dofs,threads,steps,ms_per_step,ms_per_step_mean,ms_first_window,"
       "ms_last_window,ns_per_particle_step,rss_start_mib,rss_end_mib,paper_ms,speedup,state_checksum,"
-      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup";
+      "wait_fraction_max,wait_fraction_mean,grid_update_fraction,status,failed_at_s,failure,independent_speedup,"
+      "ms_per_step_low,ms_per_step_high\n";
   EXPECT_NE(csv.find("\n" + columns), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,1,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,2,0.01,38640,0,2,"), std::string::npos) << csv;
+}
+
+// The windows' interval of the median (bench.csv's ms_per_step_low and _high): the order statistics the binomial
+// argument gives, and coverage measured on samples of a known median.
+TEST(MedianInterval, IsTheOrderStatisticsOfTheBinomialBound) {
+  std::vector<double> nineteen;
+  for (int i = 19; i >= 1; --i) nineteen.push_back(i);  // unsorted on purpose
+  EXPECT_EQ(wcbsmpm::median_interval(nineteen), std::make_pair(5.0, 15.0));  // 2 P(B ≤ 4) = 1.9 %, 2 P(B ≤ 5) = 6.4 %
+  EXPECT_EQ(wcbsmpm::median_interval({3, 1, 2, 5, 4}), std::make_pair(1.0, 5.0));  // 5 values: no k reaches 95 %
+  EXPECT_EQ(wcbsmpm::median_interval({7, 1, 2, 8, 4, 6, 3, 9, 5}), std::make_pair(2.0, 8.0));  // 2 P(B = 0) = 0.4 %
+  EXPECT_EQ(wcbsmpm::median_interval({2.5}), std::make_pair(2.5, 2.5));
+  EXPECT_TRUE(std::isnan(wcbsmpm::median_interval({}).first));
+}
+
+TEST(MedianInterval, CoversTheMedianOfTheDistributionAtLeast95PercentOfTheTime) {
+  // 4000 samples of 19 uniform values on [0, 1) (median 0.5): the expected coverage is 98.1 %. The bound: 95 %
+  // less 3 standard errors of a 95 % rate over 4000 trials (0.34 %), 94.0 %; k = 6, one order statistic too far
+  // in, covers 93.6 % and would fail it on most seeds, k = 5 fails it with probability below 1e-12.
+  std::mt19937_64 random(20261225);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  int covered = 0;
+  const int trials = 4000;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> sample(19);
+    for (double& x : sample) x = uniform(random);
+    const auto [low, high] = wcbsmpm::median_interval(sample);
+    covered += low <= 0.5 && 0.5 <= high;
+  }
+  EXPECT_GE(static_cast<double>(covered) / trials, 0.940);
 }
 
 /// The first CPU of `all` alone.
@@ -393,7 +424,7 @@ TEST(BenchIndependentRuns, OnlyAgainstAOneThreadRowAndOnlyWhenAsked) {
   EXPECT_TRUE(std::isfinite(measured[1].independent_speedup));
   EXPECT_GT(measured[1].independent_speedup, 0.0);
   const std::string csv = wcbsmpm::cost_table_csv(measured, {"abc", "2 cores", "", "", "", ""});
-  EXPECT_NE(csv.find(",ok,,,1.0000\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",ok,,,1.0000,"), std::string::npos) << csv;
   o.independent_runs = false;
   for (const auto& r : wcbsmpm::run_cost_benchmark(o, [](const std::string&) {})) EXPECT_TRUE(std::isnan(r.independent_speedup));
   o.independent_runs = true;
@@ -401,7 +432,7 @@ TEST(BenchIndependentRuns, OnlyAgainstAOneThreadRowAndOnlyWhenAsked) {
   const auto alone = wcbsmpm::run_cost_benchmark(o, [](const std::string&) {});
   ASSERT_EQ(alone.size(), 1u);
   EXPECT_TRUE(std::isnan(alone[0].independent_speedup));
-  EXPECT_NE(wcbsmpm::cost_table_csv(alone, {"abc", "2 cores", "", "", "", ""}).find(",ok,,,\n"), std::string::npos);
+  EXPECT_NE(wcbsmpm::cost_table_csv(alone, {"abc", "2 cores", "", "", "", ""}).find(",ok,,,,"), std::string::npos);
   o.threads = {1};
   EXPECT_TRUE(std::isnan(wcbsmpm::run_cost_benchmark(o, [](const std::string&) {}).at(0).independent_speedup));
 }
@@ -530,7 +561,7 @@ TEST(BenchCases, TheBenchVerbRunsOutsideTheProjectRoot) {
   ASSERT_EQ(bench(""), 0) << read(dir / "log.txt");
   const std::string csv = read(dir / "out/bench.csv");
   EXPECT_NE(csv.find("\n2,1,0.04,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",ok,,,\n"), std::string::npos) << csv;  // one thread count: no independent runs
+  EXPECT_NE(csv.find(",ok,,,,"), std::string::npos) << csv;  // one thread count: no independent runs
   std::filesystem::create_directories(dir / "empty");
   EXPECT_EQ(bench("--cases empty"), 1);
   EXPECT_NE(read(dir / "log.txt").find("empty/dambreak_lobovsky_h300.toml: cannot open the case file"),

@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wcbsmpm {
@@ -56,6 +57,10 @@ struct CostRow {
   double ms_per_step_mean = 0.0;  ///< whole measured span / steps (wall clock)
   double ms_per_step_first_window = 0.0;
   double ms_per_step_last_window = 0.0;
+  /// A distribution-free interval of ms_per_step, the median of the windows (median_interval): it covers
+  /// the median of the windows' distribution with probability ≥ 95 % (at 6 windows or more).
+  double ms_per_step_low = std::numeric_limits<double>::quiet_NaN();
+  double ms_per_step_high = std::numeric_limits<double>::quiet_NaN();
   double ns_per_particle_step = 0.0;
   double rss_start_mib = 0.0;     ///< resident memory after set-up (the process's: every thread count's state)
   double rss_end_mib = 0.0;       ///< resident memory at the end of the run (likewise)
@@ -134,6 +139,12 @@ std::string load_average();
 /// Xeon Gold 6226R, 3D one cell thick, 2×2×2 particles per cell. 0 when the
 /// cell size is not in the table.
 double paper_table_1_ms(int order, double cell_m);
+
+/// The order statistics [x_(k), x_(n+1−k)] of n values: a distribution-free interval of their distribution's
+/// median, which it covers unless k or more values fall on one side of it, probability 2·P(B < k) for B
+/// Binomial(n, 1/2). k is the largest with coverage ≥ 95 % (n = 19 windows: k = 5, 98 %); below 6 values no k
+/// reaches 95 % and the interval is the range (coverage 1 − 2^(1−n)); NaN for none.
+std::pair<double, double> median_interval(std::vector<double> values);
 
 /// Run every configuration of Table 1 (dims × cells × orders × threads, threads innermost: one state
 /// per thread count, their timing windows in turn); progress(message) is called before each configuration.
