@@ -535,15 +535,19 @@ std::string cost(const json& d) {
   std::string s = "<h2 id=\"cost\">Cost against the paper's Table 1</h2>\n";
   if (c["rows"].empty()) return s + "<p>Not measured (no bench/bench.csv).</p>\n";
   s += fmt::format("<p><code>wcbsmpm bench</code>: median wall-clock ms per step of the dam break per configuration. The paper: {}. "
-                   "Ratio = paper ÷ this code. Conditions: {}</p>\n",
+                   "Ratio = paper ÷ this code. The median's interval: the windows' order statistics that cover the median of "
+                   "their distribution with probability ≥ 95 % (their range when fewer than 6), with which C5 judges a ratio "
+                   "near its band's edge. Conditions: {}</p>\n",
                    esc(str(c["paper_machine"])), esc(str(c["conditions"]).empty() ? "not recorded" : str(c["conditions"])));
   s += "<table id=\"cost-table\"><tr><th>dim</th><th>Δ (m)</th><th>cells</th><th>particles</th><th>q</th><th>threads</th><th>steps</th>"
-       "<th>ms/step (median)</th><th>ms/step (mean)</th><th>paper ms/step</th><th>paper ÷ this</th><th>run</th></tr>\n";
+       "<th>ms/step (median)</th><th>median's 95 % interval (windows)</th><th>ms/step (mean)</th><th>paper ms/step</th>"
+       "<th>paper ÷ this</th><th>run</th></tr>\n";
   for (const auto& r : c["rows"])
-    s += fmt::format("<tr><td>{}D</td>{}{}{}<td>{}</td><td>{}</td>{}{}{}{}{}<td>{}</td></tr>\n", r["dim"].get<int>(), td_num(r["cell_m"], "{:g}"),
-                     td_num(r["cells"], "{:.0f}"), td_num(r["n_particles"], "{:.0f}"), r["order"].get<int>(), r["threads"].get<int>(),
-                     td_num(r["steps"], "{:.0f}"), td_num(r["ms_per_step"], "{:.4f}"), td_num(r["ms_per_step_mean"], "{:.4f}"),
-                     td_num(r["paper_ms"], "{:.3f}"), td_num(r["paper_over_this"], "{:.1f}"), esc(bench_run_status(r)));
+    s += fmt::format("<tr><td>{}D</td>{}{}{}<td>{}</td><td>{}</td>{}{}<td class=\"n\">{}</td>{}{}{}<td>{}</td></tr>\n", r["dim"].get<int>(),
+                     td_num(r["cell_m"], "{:g}"), td_num(r["cells"], "{:.0f}"), td_num(r["n_particles"], "{:.0f}"), r["order"].get<int>(),
+                     r["threads"].get<int>(), td_num(r["steps"], "{:.0f}"), td_num(r["ms_per_step"], "{:.4f}"),
+                     ms_interval_text(r).empty() ? "—" : esc(ms_interval_text(r)), td_num(r["ms_per_step_mean"], "{:.4f}"), td_num(r["paper_ms"], "{:.3f}"),
+                     td_num(r["paper_over_this"], "{:.1f}"), esc(bench_run_status(r)));
   s += "</table>\n";
   return s + figures(d, "fig7_cost", "", "");
 }

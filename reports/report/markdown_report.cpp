@@ -200,11 +200,15 @@ std::string render_markdown(const json& d) {
   if (d["cost"]["rows"].empty()) {
     s += "Not measured.\n";
   } else {
+    s += "ms/step: the median over the timing windows; in brackets the windows' interval that covers the median of their "
+         "distribution with probability ≥ 95 % (their range when fewer than 6; bench.csv `ms_per_step_low`, "
+         "`ms_per_step_high`), with which C5 judges a ratio near its band's edge.\n\n";
     s += "| dim | Δ (m) | q | threads | ms/step | paper ms/step | paper ÷ this | run |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : d["cost"]["rows"])
-      s += fmt::format("| {}D | {:g} | {} | {} | {} | {} | {} | {} |\n", r["dim"].get<int>(), r["cell_m"].get<double>(), r["order"].get<int>(),
-                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"), num(r["paper_ms"], "{:.3f}"), num(r["paper_over_this"], "{:.1f}"),
-                       md_cell(bench_run_status(r)));
+      s += fmt::format("| {}D | {:g} | {} | {} | {}{} | {} | {} | {} |\n", r["dim"].get<int>(), r["cell_m"].get<double>(), r["order"].get<int>(),
+                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"),
+                       ms_interval_text(r).empty() ? "" : " (" + ms_interval_text(r) + ")", num(r["paper_ms"], "{:.3f}"),
+                       num(r["paper_over_this"], "{:.1f}"), md_cell(bench_run_status(r)));
   }
   s += roofline_markdown(d);
   return s;

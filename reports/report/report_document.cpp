@@ -310,6 +310,9 @@ json cost_section(const ReportInputs& in) {
                     {"steps", b.steps},
                     {"ms_per_step", b.ms_per_step},
                     {"ms_per_step_mean", b.ms_per_step_mean},
+                    // The windows' interval of the median (bench.csv ms_per_step_low, _high); null when not measured.
+                    {"ms_per_step_low", std::isnan(b.ms_low) ? json(nullptr) : json(b.ms_low)},
+                    {"ms_per_step_high", std::isnan(b.ms_high) ? json(nullptr) : json(b.ms_high)},
                     {"paper_ms", b.paper_ms > 0 ? json(b.paper_ms) : json(nullptr)},
                     {"paper_over_this", b.paper_ms > 0 ? json(b.paper_ms / b.ms_per_step) : json(nullptr)},
                     {"status", b.ok() ? "ok" : "failed"},

@@ -23,6 +23,13 @@ std::string bench_run_status(const nlohmann::json& cost_row) {
   return fmt::format("failed at t = {} s: {}", num(cost_row["failed_at_s"], "{:.4g}"), cost_row.value("failure", std::string()));
 }
 
+std::string ms_interval_text(const nlohmann::json& cost_row) {
+  const double low = number_or_nan(cost_row.value("ms_per_step_low", nlohmann::json()));
+  const double high = number_or_nan(cost_row.value("ms_per_step_high", nlohmann::json()));
+  if (!std::isfinite(low) || !std::isfinite(high)) return "";
+  return num(low, "{:.4f}") + "–" + num(high, "{:.4f}");
+}
+
 std::string html_escape(const std::string& text) {
   std::string s;
   s.reserve(text.size());

@@ -24,6 +24,10 @@ std::string inline_markdown_to_html(const std::string& text);
 /// A cost row's run, as the cost tables show it: "ok", or "failed at t = 1.11 s: particle left the box".
 std::string bench_run_status(const nlohmann::json& cost_row);
 
+/// A cost row's window interval of its median, "0.0821–0.0836" (ms, as the tables print ms/step), or "" when the
+/// row has none (an older bench.csv, or no window).
+std::string ms_interval_text(const nlohmann::json& cost_row);
+
 /// A Markdown table cell: '|' and newlines escaped.
 std::string md_cell(const std::string& text);
 

@@ -191,6 +191,27 @@ TEST(ReportMetrics, CostClaimC5RatiosAreThoseOfBenchCsvAndTheVerdictFollowsTheBa
   EXPECT_EQ(c5["verdict"], any_fail ? "FAIL" : all_pass ? "PASS" : "INCONCLUSIVE");
 }
 
+// Each cost row carries its windows' interval from bench.csv, holds its median, and both pages print it.
+TEST(ReportMetrics, CostRowsCarryTheirWindowsIntervalAndThePagesShowIt) {
+  const auto ms = bench_ms();
+  const std::string md = rt::read_text(rt::report_dir() / "report.md");
+  const std::string html = rt::read_text(rt::report_dir() / "index.html");
+  ASSERT_FALSE(metrics()["cost"]["rows"].empty());
+  for (const auto& row : metrics()["cost"]["rows"]) {
+    if (row["threads"].get<int>() != 1) continue;
+    const BenchTiming& b =
+        ms.at({row["dim"].get<int>(), row["order"].get<int>(), std::llround(row["cell_m"].get<double>() * 1e9)});
+    const double low = row["ms_per_step_low"].get<double>(), high = row["ms_per_step_high"].get<double>();
+    EXPECT_EQ(low, b.low);
+    EXPECT_EQ(high, b.high);
+    EXPECT_LE(low, row["ms_per_step"].get<double>());
+    EXPECT_GE(high, row["ms_per_step"].get<double>());
+    const std::string interval = fmt::format("{:.4f}–{:.4f}", low, high);
+    EXPECT_NE(md.find(fmt::format("| {:.4f} ({}) |", row["ms_per_step"].get<double>(), interval)), std::string::npos) << interval;
+    EXPECT_NE(html.find(">" + interval + "<"), std::string::npos) << interval;
+  }
+}
+
 TEST(ReportMetrics, EveryValidationRunIsInTheReport) {
   const json vm = rt::read_json(rt::report_dir() / "validation" / "metrics.json");
   EXPECT_EQ(metrics()["validation"]["runs"], vm["runs"]);
