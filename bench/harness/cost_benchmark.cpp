@@ -298,10 +298,11 @@ std::pair<double, double> median_interval(std::vector<double> values) {
   if (n == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   std::sort(values.begin(), values.end());
   long long k = 1;
-  double at_most_j = 0.0;  // P(B ≤ j), summed term by term (in logs: 2^−n underflows past 1074 values)
+  // P(B ≤ j), summed term by term, each C(n, j) 2^−n in logs (2^−n underflows past 1074 values).
+  const double log_all = std::lgamma(static_cast<double>(n) + 1.0) - static_cast<double>(n) * std::log(2.0);
+  double at_most_j = 0.0;
   for (long long j = 0; j < n; ++j) {
-    at_most_j += std::exp(std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(j) + 1.0) -
-                          std::lgamma(static_cast<double>(n - j) + 1.0) - static_cast<double>(n) * std::log(2.0));
+    at_most_j += std::exp(log_all - std::lgamma(static_cast<double>(j) + 1.0) - std::lgamma(static_cast<double>(n - j) + 1.0));
     if (2.0 * at_most_j > 0.05) break;
     k = j + 1;  // coverage 1 − 2 P(B < k) ≥ 95 %
   }

@@ -542,12 +542,14 @@ std::string cost(const json& d) {
   s += "<table id=\"cost-table\"><tr><th>dim</th><th>Δ (m)</th><th>cells</th><th>particles</th><th>q</th><th>threads</th><th>steps</th>"
        "<th>ms/step (median)</th><th>median's 95 % interval (windows)</th><th>ms/step (mean)</th><th>paper ms/step</th>"
        "<th>paper ÷ this</th><th>run</th></tr>\n";
-  for (const auto& r : c["rows"])
+  for (const auto& r : c["rows"]) {
+    const std::string interval = ms_interval_text(r);
     s += fmt::format("<tr><td>{}D</td>{}{}{}<td>{}</td><td>{}</td>{}{}<td class=\"n\">{}</td>{}{}{}<td>{}</td></tr>\n", r["dim"].get<int>(),
                      td_num(r["cell_m"], "{:g}"), td_num(r["cells"], "{:.0f}"), td_num(r["n_particles"], "{:.0f}"), r["order"].get<int>(),
                      r["threads"].get<int>(), td_num(r["steps"], "{:.0f}"), td_num(r["ms_per_step"], "{:.4f}"),
-                     ms_interval_text(r).empty() ? "—" : esc(ms_interval_text(r)), td_num(r["ms_per_step_mean"], "{:.4f}"), td_num(r["paper_ms"], "{:.3f}"),
+                     interval.empty() ? "—" : esc(interval), td_num(r["ms_per_step_mean"], "{:.4f}"), td_num(r["paper_ms"], "{:.3f}"),
                      td_num(r["paper_over_this"], "{:.1f}"), esc(bench_run_status(r)));
+  }
   s += "</table>\n";
   return s + figures(d, "fig7_cost", "", "");
 }

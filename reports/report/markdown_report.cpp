@@ -204,11 +204,12 @@ std::string render_markdown(const json& d) {
          "distribution with probability ≥ 95 % (their range when fewer than 6; bench.csv `ms_per_step_low`, "
          "`ms_per_step_high`), with which C5 judges a ratio near its band's edge.\n\n";
     s += "| dim | Δ (m) | q | threads | ms/step | paper ms/step | paper ÷ this | run |\n|---|---|---|---|---|---|---|---|\n";
-    for (const auto& r : d["cost"]["rows"])
+    for (const auto& r : d["cost"]["rows"]) {
+      const std::string interval = ms_interval_text(r);
       s += fmt::format("| {}D | {:g} | {} | {} | {}{} | {} | {} | {} |\n", r["dim"].get<int>(), r["cell_m"].get<double>(), r["order"].get<int>(),
-                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"),
-                       ms_interval_text(r).empty() ? "" : " (" + ms_interval_text(r) + ")", num(r["paper_ms"], "{:.3f}"),
-                       num(r["paper_over_this"], "{:.1f}"), md_cell(bench_run_status(r)));
+                       r["threads"].get<int>(), num(r["ms_per_step"], "{:.4f}"), interval.empty() ? "" : " (" + interval + ")",
+                       num(r["paper_ms"], "{:.3f}"), num(r["paper_over_this"], "{:.1f}"), md_cell(bench_run_status(r)));
+    }
   }
   s += roofline_markdown(d);
   return s;

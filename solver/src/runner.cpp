@@ -336,17 +336,17 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
   auto after_step = [&]() -> double {
     if (!stepper.failure().failed)
       pressure.after_step(stepper.grid(), gravity, dt, stepper.mass_threshold(), stepper.time());
-    auto stop = [&](const std::string& status, const std::string& reason) {
+    auto stop = [&](bool interrupted, const std::string& reason) {
       probes.abandon();
       pressure.abandon();
       manifest["n_steps"] = stepper.n_steps();
-      finish_manifest(manifest, out, index, status, reason);
-      throw RunFailure(reason, status == "interrupted");
+      finish_manifest(manifest, out, index, interrupted ? "interrupted" : "failed", reason);
+      throw RunFailure(reason, interrupted);
     };
     if (stepper.failure().failed) {
       const std::string reason = record_failure(out, stepper);
       sample();  // the failed state, for inspection
-      stop("failed", reason);
+      stop(false, reason);
     }
 
     if (stepper.time() >= schedule.next_sample * config.output_interval_s - 0.5 * dt) {
@@ -360,7 +360,7 @@ RunSummary run(const CaseConfig& config, const RunOptions& options) {
       std::string reason = write_interrupt_checkpoint(out, config, stepper, schedule, probes, pressure, index);
       if (!stop_requested) reason = fmt::format("stopped after step {} (--stop-at-step): {}", options.stop_at_step, reason);
       manifest["checkpoint"] = (out / "checkpoint.bin").string();
-      stop("interrupted", reason);
+      stop(true, reason);
     }
 
     if (!options.quiet && (stepper.n_steps() & 255) == 0) {
