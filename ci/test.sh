@@ -19,5 +19,5 @@ ctest --preset release "$@"
 [ $fast = 1 ] && exit 0
 step "ASan + UBSan: unit, transfer, hydrostatic, reliability"
 bash ci/sanitize.sh
-step "fuzzing the case loader"
+step "fuzzing the case loader and the run-format reader"
 bash ci/fuzz.sh 60

@@ -28,6 +28,7 @@ add_library(wcbsmpm_solver
   src/grid.cpp
   src/log.cpp
   src/output.cpp
+  src/run_description.cpp
   src/runner.cpp
   src/setup.cpp
   src/stepper_2d.cpp
@@ -43,3 +44,6 @@ target_compile_definitions(wcbsmpm_solver PRIVATE WCBSMPM_OPENMP=1)
 
 add_executable(wcbsmpm app/wcbsmpm.cpp)
 target_link_libraries(wcbsmpm PRIVATE wcbsmpm_solver wcbsmpm_bench_harness CLI11::CLI11 fmt::fmt wcbsmpm_warnings)
+
+include(GNUInstallDirs)
+install(TARGETS wcbsmpm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

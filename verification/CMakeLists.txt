@@ -3,14 +3,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Support code shared by the checks and the report: reference tables, tolerances, oracles, the
-# refinement-study fit (ConvergenceStudy) and the 1D Lagrangian reference of the grid-crossing study.
-add_library(wcbsmpm_verification_support STATIC
-  support/reference_table.cpp support/convergence_study.cpp support/lagrangian_1d.cpp)
+# Support code shared by the checks and the report: tolerances, oracles, the refinement-study fit
+# (ConvergenceStudy) and the 1D Lagrangian reference of the grid-crossing study.
+add_library(wcbsmpm_verification_support STATIC support/convergence_study.cpp support/lagrangian_1d.cpp)
 target_include_directories(wcbsmpm_verification_support PUBLIC support)
-target_link_libraries(wcbsmpm_verification_support PUBLIC wcbsmpm_solver Threads::Threads fmt::fmt PRIVATE wcbsmpm_warnings)
-# fast-cpp-csv-parser's error class copies file names with strncpy; its truncation warning is not ours.
-target_compile_options(wcbsmpm_verification_support PRIVATE -Wno-stringop-truncation)
+target_link_libraries(wcbsmpm_verification_support
+  PUBLIC wcbsmpm_tables wcbsmpm_solver Threads::Threads fmt::fmt PRIVATE wcbsmpm_warnings)
 
 set(WCBSMPM_RUNS_DIR ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(WCBSMPM_CASES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)

@@ -22,7 +22,7 @@ add_library(wcbsmpm_report STATIC
   experiment_band.cpp)
 target_include_directories(wcbsmpm_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(wcbsmpm_report
-  PUBLIC wcbsmpm_validation nlohmann_json::nlohmann_json
+  PUBLIC wcbsmpm_validation wcbsmpm_verification_support nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt wcbsmpm_warnings PkgConfig::CMARK_GFM)
 
 add_executable(wcbsmpm-report report_main.cpp)

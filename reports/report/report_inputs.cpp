@@ -42,18 +42,18 @@ nlohmann::json read_json(const fs::path& path) {
 
 std::vector<BenchRow> read_bench_csv(const fs::path& path) {
   const std::string p = path.string();
-  auto col = [&p](const char* name) { return verification::read_column(p, name); };
+  auto col = [&p](const char* name) { return tables::read_column(p, name); };
   // NaN where a failed row has no value: timings when it failed before its first window, failed_at_s when ok.
-  auto timing = [&p](const char* name) { return verification::read_column_or_nan(p, name); };
+  auto timing = [&p](const char* name) { return tables::read_column_or_nan(p, name); };
   const auto dim = col("dim"), order = col("order"), cell = col("cell"), particles = col("n_particles"),
              dofs = col("n_dofs"), threads = col("threads"), steps = col("steps"), paper = col("paper_ms");
   const auto ms = timing("ms_per_step"), mean = timing("ms_per_step_mean"), failed_at = timing("failed_at_s");
   // Newer bench.csv only: the windows' interval of each median.
-  const bool has_interval = verification::has_column(p, "ms_per_step_low") && verification::has_column(p, "ms_per_step_high");
+  const bool has_interval = tables::has_column(p, "ms_per_step_low") && tables::has_column(p, "ms_per_step_high");
   const auto low = has_interval ? timing("ms_per_step_low") : std::vector<double>(dim.size(), NAN);
   const auto high = has_interval ? timing("ms_per_step_high") : std::vector<double>(dim.size(), NAN);
-  const auto status = verification::read_text_column(p, "status");
-  const auto failure = verification::read_text_column(p, "failure");
+  const auto status = tables::read_text_column(p, "status");
+  const auto failure = tables::read_text_column(p, "failure");
   std::vector<BenchRow> rows(dim.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     rows[i] = {static_cast<int>(dim[i]), static_cast<int>(order[i]), cell[i], particles[i], dofs[i],

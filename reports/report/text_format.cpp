@@ -47,21 +47,6 @@ std::string html_escape(const std::string& text) {
   return s;
 }
 
-std::string md_text(const std::string& text) {
-  std::string s;
-  s.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    auto word = [&](std::size_t j) { return j < text.size() && std::isalnum(static_cast<unsigned char>(text[j])) != 0; };
-    // An '_' inside a word (u_num) can neither open nor close emphasis; a '*' can (L*(T*) inside **…**).
-    const bool inner_underscore = c == '_' && i > 0 && word(i - 1) && word(i + 1);
-    if (c == '\\' || c == '`' || c == '[' || c == ']' || c == '<' || c == '*' || (c == '_' && !inner_underscore))
-      s += '\\';
-    s += c;
-  }
-  return s;
-}
-
 std::string without_repository_links(const std::string& markdown) {
   static const std::regex link(R"(\[([^\]]*)\]\([^)]*\))");
   static const std::regex tracker(R"(\s*\((issue|finding) [0-9]+\)|,? *(issue|finding) [0-9]+[;,]? *)");
@@ -94,16 +79,6 @@ std::string figure_markdown(const nlohmann::json& f) {
                               md_text(f.value("caption", std::string())));
   if (f.value("svg", nlohmann::json()).is_string()) s += fmt::format(" ([SVG]({}))", f["svg"].get<std::string>());
   return s + "\n";
-}
-
-std::string md_cell(const std::string& text) {
-  std::string s;
-  for (const char c : text) {
-    if (c == '|') s += "\\|";
-    else if (c == '\n') s += ' ';
-    else s += c;
-  }
-  return s;
 }
 
 }  // namespace wcbsmpm::report

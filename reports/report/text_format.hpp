@@ -1,6 +1,8 @@
 // Small text helpers of the report writer: numbers with a dash for "none", Markdown escaping, HTML escaping.
 #pragma once
 
+#include "validation/markdown_text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -18,10 +20,9 @@ double number_or_nan(const nlohmann::json& value);
 /// &, <, >, " escaped for HTML text and attribute values.
 std::string html_escape(const std::string& text);
 
-/// Plain text (a claim's statement, a check's detail, a caption) made safe to put into Markdown: the characters that
-/// would start markup (`\`, backtick, `[`, `]`, `<`, every `*`, and an `_` not inside a word) are backslash-escaped, so
-/// "L*(T*)" renders as written, also inside bold, and "*x*" is not emphasis.
-std::string md_text(const std::string& text);
+/// md_text and md_cell (validation/markdown_text.hpp): plain text and table cells made safe for Markdown.
+using validation::md_cell;
+using validation::md_text;
 
 /// A README bullet as the report may show it: Markdown kept, but links to files of the repository ([a](b) → a) and
 /// sentences that point into files not shipped with the report (README, docs/, verification/) dropped, and internal
@@ -38,8 +39,5 @@ std::string ms_interval_text(const nlohmann::json& cost_row);
 /// A figure of the document ("figures" entry: stem, title, caption, png, svg) as Markdown: the PNG, then its title
 /// and caption in one paragraph, with a link to the SVG where there is one; "" without a PNG.
 std::string figure_markdown(const nlohmann::json& figure);
-
-/// A Markdown table cell: '|' and newlines escaped.
-std::string md_cell(const std::string& text);
 
 }  // namespace wcbsmpm::report

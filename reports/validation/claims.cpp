@@ -20,28 +20,59 @@ using nlohmann::json;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-/// The paper-set-up runs grouped by Δ (rounded to 1e-9 m), then order.
+/// One run in the ledger: its data, metrics and series.
+struct Entry {
+  const RunData* run = nullptr;
+  const RunMetrics* metrics = nullptr;
+  std::string series;
+  bool native = true;
+  bool states_order = true;
+  int order = 0;
+};
+
+/// The runs in their refinement series grouped by Δ (rounded to 1e-9 m): by series (C1, C2), and the series that
+/// state a B-spline order by that order (C3–C7).
 struct Ledger {
+  std::map<long long, std::map<std::string, Entry>> series_by_cell;
   std::map<long long, std::map<int, std::pair<const RunData*, const RunMetrics*>>> by_cell;
+  std::map<std::pair<long long, int>, std::string> series_of_order;
+  bool states_orders = false;  ///< some series states a B-spline order: the order claims apply
   static long long key(double cell_m) { return std::llround(cell_m * 1e9); }
   static double cell(long long k) { return static_cast<double>(k) * 1e-9; }
+  const std::string& series(long long cell, int order) const { return series_of_order.at({cell, order}); }
 };
 
 Ledger make_ledger(const std::vector<RunData>& runs, const std::vector<RunMetrics>& metrics) {
   if (runs.size() != metrics.size()) throw std::invalid_argument("evaluate_claims: runs and metrics differ in size");
   Ledger l;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!runs[i].settings.is_paper_setup() || runs[i].status != "completed") continue;
-    auto& slot = l.by_cell[Ledger::key(runs[i].settings.cell_m)][runs[i].settings.order];
+    const RunSettings& s = runs[i].settings;
+    if (!s.in_series() || runs[i].status != "completed") continue;
+    const long long cell = Ledger::key(s.cell_m);
+    const std::string series = s.series.empty() ? fmt::format("wcbsmpm-q{}", s.order) : s.series;
+    Entry& e = l.series_by_cell[cell][series];
+    if (e.run != nullptr)
+      throw std::runtime_error("two runs of series " + series + " at the same Δ: " + e.run->folder + " and " +
+                               runs[i].folder);
+    e = {&runs[i], &metrics[i], series, s.native, s.states_order, s.order};
+    if (!s.states_order) continue;
+    l.states_orders = true;
+    auto& slot = l.by_cell[cell][s.order];
     if (slot.first != nullptr)
-      throw std::runtime_error("two runs of the paper's set-up with q = " + std::to_string(runs[i].settings.order) +
-                               " and the same Δ: " + slot.first->folder + " and " + runs[i].folder);
+      throw std::runtime_error("two runs with q = " + std::to_string(s.order) + " and the same Δ: " +
+                               slot.first->folder + " and " + runs[i].folder);
     slot = {&runs[i], &metrics[i]};
+    l.series_of_order[{cell, s.order}] = series;
   }
   return l;
 }
 
-std::string run_scope(int q, double cell_m) { return fmt::format("q = {}, Δ = {:g} m", q, cell_m); }
+/// How a series is named in a check: "q = 2" for a wcbsmpm order, the series name for another solver's.
+std::string series_name(const Entry& e) {
+  return e.native && e.states_order ? fmt::format("q = {}", e.order) : e.series;
+}
+
+std::string run_scope(const Entry& e, double cell_m) { return fmt::format("{}, Δ = {:g} m", series_name(e), cell_m); }
 
 /// The uncertainties of one SRQ on one run, from the grid study and the sensitivity runs.
 class Uncertainties {
@@ -50,15 +81,15 @@ class Uncertainties {
 
   /// For a comparison with the experiment: u_num² + u_input² + u_D². A missing u_input or u_D enters as 0
   /// and is named in the note; a missing u_num leaves the comparison without an uncertainty (INCONCLUSIVE).
-  ClaimComparison against_experiment(const std::string& srq, int order, double cell_m) const {
-    ClaimComparison c = numerical(srq, order, cell_m);
+  ClaimComparison against_experiment(const std::string& srq, const std::string& series, double cell_m) const {
+    ClaimComparison c = numerical(srq, series, cell_m);
     const auto input = u_.u_input.find(srq);
     if (input != u_.u_input.end()) {
       c.u_input = input->second;
     } else {
       add_note(c, "u_input not measured");
     }
-    const QuantityGridStudy* q = quantity(srq, order);
+    const QuantityGridStudy* q = quantity(srq, series);
     if (q != nullptr && std::isfinite(q->experiment.u_data)) {
       c.u_data = q->experiment.u_data;
     } else {
@@ -70,14 +101,14 @@ class Uncertainties {
   /// For a comparison of two orders on the same experiment and inputs: u_num alone. The experiment's and the
   /// inputs' uncertainties move both orders' values alike (the same curve, the same gate and c), so they are left
   /// out of the difference rather than counted twice.
-  ClaimComparison numerical(const std::string& srq, int order, double cell_m) const {
+  ClaimComparison numerical(const std::string& srq, const std::string& series, double cell_m) const {
     ClaimComparison c;
     c.u_num = nan;
-    const QuantityGridStudy* q = quantity(srq, order);
+    const QuantityGridStudy* q = quantity(srq, series);
     if (u_.study == nullptr) {
       c.note = "no grid study: u_num unknown";
     } else if (q == nullptr) {
-      c.note = fmt::format("q = {} not in the grid study: u_num unknown", order);
+      c.note = fmt::format("series {} not in the grid study: u_num unknown", series);
     } else {
       c.u_num = u_num_at(*q, cell_m);
       if (!std::isfinite(c.u_num))
@@ -89,14 +120,14 @@ class Uncertainties {
   }
 
   /// D of an SRQ as the grid study defines it (NaN without the study or the SRQ).
-  double data(const std::string& srq, int order) const {
-    const QuantityGridStudy* q = quantity(srq, order);
+  double data(const std::string& srq, const std::string& series) const {
+    const QuantityGridStudy* q = quantity(srq, series);
     return q != nullptr ? q->experiment.data : nan;
   }
 
  private:
-  const QuantityGridStudy* quantity(const std::string& srq, int order) const {
-    return u_.study != nullptr ? find_quantity(*u_.study, order, srq) : nullptr;
+  const QuantityGridStudy* quantity(const std::string& srq, const std::string& series) const {
+    return u_.study != nullptr ? find_quantity(*u_.study, series, srq) : nullptr;
   }
   static void add_note(ClaimComparison& c, const std::string& s) { c.note += (c.note.empty() ? "" : "; ") + s; }
   const ClaimUncertainties& u_;
@@ -108,18 +139,19 @@ double combined(const ClaimComparison& c, bool with_experiment) {
 
 /// A comparison with the experiment of SRQ `srq` on one run: `judge(u)` builds the comparison given u.
 template <class Judge>
-ClaimComparison with_experiment(const Uncertainties& u, const std::string& srq, int q, double cell_m,
-                                std::string quantity, Judge judge) {
-  ClaimComparison c = u.against_experiment(srq, q, cell_m);
+ClaimComparison with_experiment(const Uncertainties& u, const std::string& srq, const std::string& series,
+                                double cell_m, std::string quantity, Judge judge) {
+  ClaimComparison c = u.against_experiment(srq, series, cell_m);
   c.quantity = std::move(quantity);
   c.comparison = judge(combined(c, true));
   return c;
 }
 
-/// `better` < `worse` for two orders' values of SRQ `srq` at one Δ (u_num of each).
-ClaimComparison ordered(const Uncertainties& u, const std::string& srq, std::string quantity, int q_better,
-                        double better, int q_worse, double worse, double cell_m) {
-  const ClaimComparison a = u.numerical(srq, q_better, cell_m), b = u.numerical(srq, q_worse, cell_m);
+/// `better` < `worse` for two series' values of SRQ `srq` at one Δ (u_num of each).
+ClaimComparison ordered(const Uncertainties& u, const std::string& srq, std::string quantity,
+                        const std::string& s_better, double better, const std::string& s_worse, double worse,
+                        double cell_m) {
+  const ClaimComparison a = u.numerical(srq, s_better, cell_m), b = u.numerical(srq, s_worse, cell_m);
   ClaimComparison c;
   c.quantity = std::move(quantity);
   c.u_num = std::hypot(a.u_num, b.u_num);
@@ -145,10 +177,12 @@ std::string comparison_text(const ClaimComparison& c) {
   return fmt::format("{}: {} {}{} ({}) {}", c.quantity, value, x.relation, reference, u, to_string(x.verdict));
 }
 
-ClaimCheck make_check(std::string scope, int q, double cell_m, bool counts, std::vector<ClaimComparison> cs) {
+ClaimCheck make_check(std::string scope, int q, double cell_m, bool counts, std::vector<ClaimComparison> cs,
+                      std::string series = "") {
   ClaimCheck k;
   k.scope = std::move(scope);
   k.order = q;
+  k.series = std::move(series);
   k.cell_m = cell_m;
   k.counts = counts;
   k.verdict = combine_comparisons(cs);
@@ -210,44 +244,47 @@ void finish(Claim& c) {
 // ---- C1: front -------------------------------------------------------------------------------
 
 Claim claim_c1(const Ledger& l, const Uncertainties& u) {
+  const std::string bounds = fmt::format(
+      "the front L* RMS against the digitised front over T* ∈ [0, 2.42] is ≤ {:.2f}, the arrival at the right wall is "
+      "within ±{:.2f} T* of the experiment's, and the mean L* difference is < 0 over the first third of that window "
+      "and > 0 over the last third, each beyond k u",
+      tolerance::front_rms, tolerance::front_arrival);
   Claim c{
       "C1",
       "Front position L*(T*) agrees with the experiment; the time the front reaches the right wall agrees; "
       "early on the simulated front is slightly slower than the experiment, later slightly faster.",
-      fmt::format("For q = 2 and 3 at each Δ: the front L* RMS against the digitised front over T* ∈ [0, 2.42] is "
-                  "≤ {:.2f}, the arrival at the right wall is within ±{:.2f} T* of the experiment's, and the mean L* "
-                  "difference is < 0 over the first third of that window and > 0 over the last third, each beyond "
-                  "k u (q = 1: reported against the sanity bounds {:.1f} and ±{:.1f}).",
-                  tolerance::front_rms, tolerance::front_arrival, tolerance::sanity_front_rms,
-                  tolerance::sanity_front_arrival),
+      l.states_orders ? fmt::format("For q = 2 and 3 at each Δ: {} (q = 1: reported against the sanity bounds {:.1f} "
+                                    "and ±{:.1f}).",
+                                    bounds, tolerance::sanity_front_rms, tolerance::sanity_front_arrival)
+                      : fmt::format("For each series at each resolution: {}.", bounds),
       Verdict::inconclusive,
       "",
       std::nullopt,
       std::nullopt,
       {}};
-  for (const auto& [key, orders] : l.by_cell)
-    for (const auto& [q, rm] : orders) {
+  for (const auto& [key, series] : l.series_by_cell)
+    for (const auto& [name, e] : series) {
       const double cell = Ledger::cell(key);
-      const FrontMetrics& f = rm.second->front;
-      const bool sanity = q < 2;
+      const FrontMetrics& f = e.metrics->front;
+      const bool sanity = e.states_order && e.order < 2;
       const double rms_bound = sanity ? tolerance::sanity_front_rms : tolerance::front_rms;
       const double arrival_bound = sanity ? tolerance::sanity_front_arrival : tolerance::front_arrival;
       // D of the arrival as the grid study defines it (the same D as its V&V 20 row), else the metrics' own.
-      const double d_arrival = u.data("front_arrival_T_star", q);
+      const double d_arrival = u.data("front_arrival_T_star", name);
       const double arrival_error = std::isfinite(d_arrival) ? f.arrival - d_arrival : f.arrival_error;
-      const std::string qs = fmt::format("q = {}", q);
+      const std::string qs = series_name(e);
       std::vector<ClaimComparison> cs{
-          with_experiment(u, "front_rms_L_star", q, cell, "front L* RMS, " + qs,
+          with_experiment(u, "front_rms_L_star", name, cell, "front L* RMS, " + qs,
                           [&](double uu) { return at_most(f.window.rms, uu, rms_bound); }),
-          with_experiment(u, "front_arrival_T_star", q, cell, "front arrival T* − experiment, " + qs,
+          with_experiment(u, "front_arrival_T_star", name, cell, "front arrival T* − experiment, " + qs,
                           [&](double uu) { return within(arrival_error, uu, arrival_bound); })};
       if (!sanity) {
-        cs.push_back(with_experiment(u, "front_mean_early_L_star", q, cell, "mean ΔL* first third, " + qs,
+        cs.push_back(with_experiment(u, "front_mean_early_L_star", name, cell, "mean ΔL* first third, " + qs,
                                      [&](double uu) { return negative(f.early.mean, uu); }));
-        cs.push_back(with_experiment(u, "front_mean_late_L_star", q, cell, "mean ΔL* last third, " + qs,
+        cs.push_back(with_experiment(u, "front_mean_late_L_star", name, cell, "mean ΔL* last third, " + qs,
                                      [&](double uu) { return positive(f.late.mean, uu); }));
       }
-      c.checks.push_back(make_check(run_scope(q, cell), q, cell, !sanity, std::move(cs)));
+      c.checks.push_back(make_check(run_scope(e, cell), e.order, cell, !sanity, std::move(cs), name));
     }
   finish(c);
   return c;
@@ -277,22 +314,22 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
       std::nullopt,
       std::nullopt,
       {}};
-  for (const auto& [key, orders] : l.by_cell)
-    for (const auto& [q, rm] : orders) {
+  for (const auto& [key, series] : l.series_by_cell)
+    for (const auto& [sname, e] : series) {
       const double cell = Ledger::cell(key);
-      const RunMetrics& literal = *rm.second;
+      const RunMetrics& literal = *e.metrics;
       const bool has_robust = literal.robust_rules != nullptr;
       auto gauge_checks = [&](const RunMetrics& m, const char* rule, const char* srq_suffix) {
         std::vector<ClaimComparison> cs;
         for (const auto& [name, g] : m.gauges) {
-          const std::string qs = fmt::format("{} {}, q = {}", name, rule, q);
+          const std::string qs = fmt::format("{} {}, {}", name, rule, series_name(e));
           const double rms = mean_rms(g);
-          cs.push_back(with_experiment(u, name + srq_suffix, q, cell, "H* RMS at " + qs, [&](double uu) {
+          cs.push_back(with_experiment(u, name + srq_suffix, sname, cell, "H* RMS at " + qs, [&](double uu) {
             return at_most(rms, uu, tolerance::gauge_rms_pre_reflection);
           }));
           // The trend, against the numerical uncertainty of the same reading's RMS at that gauge (its level's
           // uncertainty on the RMS scale): H1 drains (≈ 0.6 H*), H2–H4 fill from dry.
-          const ClaimComparison scale = u.numerical(name + srq_suffix, q, cell);
+          const ClaimComparison scale = u.numerical(name + srq_suffix, sname, cell);
           ClaimComparison t = scale;
           if (name == "H1") {
             t.quantity = "H1 falls (end < start), " + qs;
@@ -307,10 +344,10 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
       };
       // A run without the volume-depth columns (Hvol_*) is judged by the paper's rule alone.
       if (has_robust)
-        c.checks.push_back(make_check(run_scope(q, cell) + ", volume depth", q, cell, true,
-                                      gauge_checks(*literal.robust_rules, "(volume depth)", "_rms_Hvol_star")));
-      c.checks.push_back(make_check(run_scope(q, cell) + ", paper's rule", q, cell, !has_robust,
-                                    gauge_checks(literal, "(paper's rule)", "_rms_H_star")));
+        c.checks.push_back(make_check(run_scope(e, cell) + ", volume depth", e.order, cell, true,
+                                      gauge_checks(*literal.robust_rules, "(volume depth)", "_rms_Hvol_star"), sname));
+      c.checks.push_back(make_check(run_scope(e, cell) + ", paper's rule", e.order, cell, !has_robust,
+                                    gauge_checks(literal, "(paper's rule)", "_rms_H_star"), sname));
     }
   finish(c);
   return c;
@@ -352,23 +389,25 @@ Claim claim_c3(const Ledger& l, const Uncertainties& u) {
     for (const auto& [lo, hi] : order_pairs(orders)) {
       const RunMetrics& a = *orders.at(lo).second;
       const RunMetrics& b = *orders.at(hi).second;
-      cs.push_back(ordered(u, "front_rms_L_star", fmt::format("front L* RMS q = {} < q = {}", hi, lo), hi,
-                           b.front.window.rms, lo, a.front.window.rms, cell));
+      const std::string& s_lo = l.series(key, lo);
+      const std::string& s_hi = l.series(key, hi);
+      cs.push_back(ordered(u, "front_rms_L_star", fmt::format("front L* RMS q = {} < q = {}", hi, lo), s_hi,
+                           b.front.window.rms, s_lo, a.front.window.rms, cell));
       // The gauge score's u: the mean of its gauges' u_num (fully correlated, the conservative bound).
-      auto score = [&](const RunMetrics& m, int q, double& u_mean) {
+      auto score = [&](const RunMetrics& m, const std::string& sq, double& u_mean) {
         const RunMetrics& r = m.robust_rules ? *m.robust_rules : m;
         double s = 0.0, us = 0.0;
         int n = 0;
         for (const auto& [name, g] : r.gauges) {
           s += mean_rms(g);
-          us += u.numerical(name + "_rms_Hvol_star", q, cell).u_num;
+          us += u.numerical(name + "_rms_Hvol_star", sq, cell).u_num;
           ++n;
         }
         u_mean = n ? us / n : nan;
         return n ? s / n : nan;
       };
       double ua = nan, ub = nan;
-      const double sa = score(a, lo, ua), sb = score(b, hi, ub);
+      const double sa = score(a, s_lo, ua), sb = score(b, s_hi, ub);
       ClaimComparison g;
       g.quantity = fmt::format("gauge score q = {} < q = {}", hi, lo);
       g.u_num = std::hypot(ua, ub);
@@ -402,8 +441,8 @@ Claim claim_c4(const Ledger& l, const Uncertainties& u) {
       for (const auto& [name, g] : orders.at(hi).second->gauges) {
         const auto other = orders.at(lo).second->gauges.find(name);
         if (other == orders.at(lo).second->gauges.end()) continue;
-        cs.push_back(ordered(u, name + "_tv_per_t_star", fmt::format("{} TV per T* q = {} < q = {}", name, hi, lo), hi,
-                             g.tv_whole, lo, other->second.tv_whole, cell));
+        cs.push_back(ordered(u, name + "_tv_per_t_star", fmt::format("{} TV per T* q = {} < q = {}", name, hi, lo),
+                             l.series(key, hi), g.tv_whole, l.series(key, lo), other->second.tv_whole, cell));
       }
     c.checks.push_back(ordering_check(cell, std::move(cs)));
   }
@@ -528,6 +567,8 @@ std::vector<Claim> evaluate_claims(const std::vector<RunData>& runs, const std::
                                    const ClaimUncertainties& uncertainties) {
   const Ledger l = make_ledger(runs, metrics);
   const Uncertainties u(uncertainties);
+  // The order claims are about the B-spline order: only runs that state one have them.
+  if (!l.states_orders) return {claim_c1(l, u), claim_c2(l, u)};
   return {claim_c1(l, u),
           claim_c2(l, u),
           claim_c3(l, u),
@@ -564,6 +605,7 @@ json to_json(const Claim& c) {
     for (const auto& x : k.comparisons) cs.push_back(to_json(x));
     checks.push_back({{"scope", k.scope},
                       {"order", k.order},
+                      {"series", k.series},
                       {"cell_m", k.cell_m},
                       {"verdict", to_string(k.verdict)},
                       {"counts", k.counts},

@@ -28,7 +28,8 @@ struct ClaimComparison {
 /// One check of a claim on one run or one resolution: its comparisons, combined.
 struct ClaimCheck {
   std::string scope;  ///< e.g. "q = 2, Δ = 0.02 m" or "Δ = 0.02 m"
-  int order = 0;      ///< 0 when the check spans the orders
+  int order = 0;      ///< 0 when the check spans the orders or the series states none
+  std::string series; ///< the refinement series of a check on one run; "" when it spans the orders
   double cell_m = 0.0;
   Verdict verdict = Verdict::inconclusive;
   bool counts = true;  ///< enters the claim's verdict at its Δ (false: reported only)
@@ -73,9 +74,10 @@ struct ClaimUncertainties {
   std::map<std::string, double> u_input;
 };
 
-/// Evaluates C1–C7 on the runs of the paper's set-up (RunSettings::is_paper_setup, status "completed");
-/// sensitivity variants are ignored here. runs[i] and metrics[i] describe the same run. \throws
-/// std::runtime_error if two such runs have the same order and Δ.
+/// Evaluates the claims on one solver's runs in their refinement series (RunSettings::in_series, status
+/// "completed"; wcbsmpm's sensitivity variants are ignored here): C1–C7 when the runs state a B-spline order, else
+/// C1 and C2 only (the order claims C3–C7 need one). runs[i] and metrics[i] describe the same run. \throws
+/// std::runtime_error if two such runs have the same series and Δ, or the same order and Δ.
 std::vector<Claim> evaluate_claims(const std::vector<RunData>& runs, const std::vector<RunMetrics>& metrics,
                                    const ClaimUncertainties& uncertainties = {});
 

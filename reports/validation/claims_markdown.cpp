@@ -1,12 +1,14 @@
 // Implementation of claims_markdown.hpp.
 #include "validation/claims_markdown.hpp"
 
+#include "validation/markdown_text.hpp"
 #include "validation/tolerances.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace wcbsmpm::validation {
 namespace {
@@ -27,7 +29,35 @@ std::string rms_pair(const std::map<std::string, CurveDifference>& by_series) {
   return s;
 }
 
+/// The claims' table and one section per claim, headings at `level` ("##" or "###"). Scopes and details carry
+/// series and solver names from run.json: escaped, they are data.
+void claim_sections(std::back_insert_iterator<std::string> out, const std::vector<Claim>& claims, const char* level) {
+  fmt::format_to(out, "| claim | verdict (paper's Δ) | summary |\n|---|---|---|\n");
+  for (const auto& c : claims)
+    fmt::format_to(out, "| {} | **{}** | {} |\n", c.id, to_string(c.verdict), md_cell(md_text(c.summary)));
+  fmt::format_to(out, "\n");
+  for (const auto& c : claims) {
+    fmt::format_to(out, "{} {} — {}\n\n{}\n\n*Read as:* {}\n\n", level, c.id, to_string(c.verdict), md_text(c.statement),
+                   md_text(c.reading));
+    for (const auto& k : c.checks)
+      fmt::format_to(out, "* {} — **{}**{}: {}\n", md_text(k.scope), to_string(k.verdict),
+                     k.counts ? "" : " (reported only)", md_text(k.detail));
+    fmt::format_to(out, "\n");
+  }
+}
+
 }  // namespace
+
+std::string solver_claims_markdown(const std::string& solver, const std::vector<Claim>& claims) {
+  std::string md;
+  auto out = std::back_inserter(md);
+  fmt::format_to(out, "## Claims on the runs of {}\n\n", md_text(solver));
+  fmt::format_to(out, "The same checks, uncertainties and verdict rule as above; the order claims C3–C7 need runs "
+                      "that state a B-spline order{}.\n\n",
+                 claims.size() > 2 ? "" : " and are not judged here");
+  claim_sections(out, claims, "###");
+  return md;
+}
 
 std::string claims_markdown(const std::vector<Claim>& claims, const std::vector<RunMetrics>& runs,
                             const std::map<std::string, ScatterMetrics>& scatter, const ExperimentalArrival& arrival) {
@@ -41,20 +71,12 @@ std::string claims_markdown(const std::vector<Claim>& claims, const std::vector<
                       "PASS where the claim holds beyond k u, FAIL where it is contradicted beyond k u, INCONCLUSIVE "
                       "where k u is larger than the margin (this resolution cannot tell).\n\n",
                  coverage_factor);
-  fmt::format_to(out, "| claim | verdict (paper's Δ) | summary |\n|---|---|---|\n");
-  for (const auto& c : claims) fmt::format_to(out, "| {} | **{}** | {} |\n", c.id, to_string(c.verdict), c.summary);
-  fmt::format_to(out, "\n");
-  for (const auto& c : claims) {
-    fmt::format_to(out, "## {} — {}\n\n{}\n\n*Read as:* {}\n\n", c.id, to_string(c.verdict), c.statement, c.reading);
-    for (const auto& k : c.checks)
-      fmt::format_to(out, "* {} — **{}**{}: {}\n", k.scope, to_string(k.verdict), k.counts ? "" : " (reported only)",
-                     k.detail);
-    fmt::format_to(out, "\n");
-  }
+  claim_sections(out, claims, "##");
 
   std::vector<const RunMetrics*> sorted;
   for (const auto& r : runs) sorted.push_back(&r);
   std::stable_sort(sorted.begin(), sorted.end(), [](const RunMetrics* a, const RunMetrics* b) {
+    if (a->settings.native != b->settings.native) return a->settings.native;
     if (a->settings.is_paper_setup() != b->settings.is_paper_setup()) return a->settings.is_paper_setup();
     if (a->settings.cell_m != b->settings.cell_m) return a->settings.cell_m > b->settings.cell_m;
     return a->settings.order < b->settings.order;
@@ -83,7 +105,7 @@ std::string claims_markdown(const std::vector<Claim>& claims, const std::vector<
       }
       ++i;
     }
-    fmt::format_to(out, "| {}{} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r->label,
+    fmt::format_to(out, "| {}{} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", md_cell(md_text(r->label)),
                    r->status == "completed" ? std::string() : fmt::format(" ({})", r->status), num(r->front.window.rms),
                    num(r->front.window.max_abs), num(r->front.arrival), num(r->front.arrival_error, "{:+.3f}"), pre[0],
                    pre[1], pre[2], pre[3], whole[0], whole[1], whole[2], whole[3], tv, num(r->cost.ms_per_step));
@@ -100,7 +122,7 @@ std::string claims_markdown(const std::vector<Claim>& claims, const std::vector<
       if (it == r->gauges.end()) return std::string("—");
       return num(reflected ? it->second.reflected_arrival : it->second.water_arrival);
     };
-    fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", r->label, at("H2", false), at("H3", false),
+    fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", md_cell(md_text(r->label)), at("H2", false), at("H3", false),
                    at("H4", false), at("H4", true), at("H3", true));
   }
 

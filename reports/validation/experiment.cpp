@@ -12,12 +12,12 @@ double front_digitisation_u_l_star() { return front_digitisation_bound_l_star / 
 Experiment load_experiment(const std::string& reference_dir) {
   const std::string dir = reference_dir + "/lobovsky2014_h300/";
   Experiment e;
-  e.front = verification::read_two_column_table(dir + "surge_front.csv", "T_star", "L_star");
+  e.front = tables::read_two_column_table(dir + "surge_front.csv", "T_star", "L_star");
   for (const char* gauge : {"H1", "H2", "H3", "H4"})
     for (const char* series : {"etsin01", "etsin02"}) {
       const std::string path = dir + "water_level_" + gauge + "_" + series + ".csv";
       if (std::string(gauge) == "H1" && std::string(series) == "etsin02") continue;  // not measured
-      e.gauges[gauge][series] = verification::read_two_column_table(path, "T_star", "H_star");
+      e.gauges[gauge][series] = tables::read_two_column_table(path, "T_star", "H_star");
     }
   return e;
 }

@@ -1,11 +1,14 @@
 // Implementation of grid_study.hpp.
 #include "validation/grid_study.hpp"
 
+#include "validation/markdown_text.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <tuple>
 #include <stdexcept>
 
 namespace wcbsmpm::validation {
@@ -195,9 +198,20 @@ UsedUncertainty used_uncertainty(const GridConvergence& c) {
           t.no_reliable_estimate};
 }
 
+std::string OrderGridStudy::name() const { return native ? fmt::format("q = {}", order) : series; }
+
 const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, int order, const std::string& name) {
   for (const auto& o : study.orders)
-    if (o.order == order)
+    if (o.native && o.order == order)
+      for (const auto& q : o.quantities)
+        if (q.name == name) return &q;
+  return nullptr;
+}
+
+const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, const std::string& series,
+                                       const std::string& name) {
+  for (const auto& o : study.orders)
+    if (o.series == series || (o.series.empty() && o.native && series == fmt::format("wcbsmpm-q{}", o.order)))
       for (const auto& q : o.quantities)
         if (q.name == name) return &q;
   return nullptr;
@@ -214,12 +228,15 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
   DambreakGridStudy study;
   study.formal_order = options.formal_order;
   study.experiment = experiment;
-  std::map<int, std::vector<const RunQuantities*>> by_order;
+  // wcbsmpm's orders first (ascending), then the other series by name.
+  using Key = std::tuple<bool, int, std::string>;
+  std::map<Key, std::vector<const RunQuantities*>> by_order;
   for (const auto& r : runs) {
-    auto& same = by_order[r.order];
+    const std::string series = r.series.empty() ? fmt::format("wcbsmpm-q{}", r.order) : r.series;
+    auto& same = by_order[Key{!r.native, r.native ? r.order : 0, series}];
     for (const RunQuantities* o : same)
       if (same_cell(o->cell_m, r.cell_m))
-        throw std::runtime_error(fmt::format("grid study: two runs with q = {} and Δ = {:g} m: {} and {}", r.order,
+        throw std::runtime_error(fmt::format("grid study: two runs of series {} at Δ = {:g} m: {} and {}", series,
                                              r.cell_m, o->folder, r.folder));
     if (r.values.size() != runs.front().values.size() ||
         !std::equal(r.values.begin(), r.values.end(), runs.front().values.begin(),
@@ -228,18 +245,21 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
     same.push_back(&r);
   }
 
-  for (auto& [order, group] : by_order) {
+  for (auto& [key, group] : by_order) {
+    OrderGridStudy o;
+    o.native = !std::get<0>(key);
+    o.order = std::get<1>(key);
+    o.series = std::get<2>(key);
+    o.solver = group.front()->solver;
     if (group.size() < dambreak_study::min_grids) {
       std::string cells;
       for (const RunQuantities* r : group) cells += fmt::format("{}{:g}", cells.empty() ? "" : ", ", r->cell_m);
-      study.skipped.push_back(fmt::format("q = {}: {} cell size{} (Δ = {} m), at least {} needed", order, group.size(),
+      study.skipped.push_back(fmt::format("{}: {} cell size{} (Δ = {} m), at least {} needed", o.name(), group.size(),
                                           group.size() == 1 ? "" : "s", cells, dambreak_study::min_grids));
       continue;
     }
     std::sort(group.begin(), group.end(),
               [](const RunQuantities* a, const RunQuantities* b) { return a->h_m < b->h_m; });
-    OrderGridStudy o;
-    o.order = order;
     for (const RunQuantities* r : group) {
       o.runs.push_back(r->label);
       o.cell_m.push_back(r->cell_m);
@@ -278,7 +298,7 @@ DambreakGridStudy dambreak_grid_study(const std::vector<RunData>& runs, const Ex
   std::vector<std::string> skipped;
   const RunData* first = nullptr;
   for (const auto& r : runs) {
-    if (!r.settings.is_paper_setup() || r.status != "completed") {
+    if (!r.settings.in_series() || r.status != "completed") {
       skipped.push_back(fmt::format("{} ({}): {}", r.label, r.folder,
                                     r.status != "completed"
                                         ? fmt::format("status {}", r.status)
@@ -287,7 +307,8 @@ DambreakGridStudy dambreak_grid_study(const std::vector<RunData>& runs, const Ex
     }
     if (!first) first = &r;
     selected.push_back({r.label, r.folder, r.settings.order, r.settings.cell_m, representative_cell_size(r.settings),
-                        dambreak_quantities(r, experiment, options.quantities)});
+                        dambreak_quantities(r, experiment, options.quantities), r.settings.series, r.settings.solver,
+                        r.settings.native});
   }
   const std::vector<ExperimentalValue> data =
       first ? experimental_quantities(experiment, first->settings.wall_l_star(), options.quantities)
@@ -322,9 +343,12 @@ json to_json(const DambreakGridStudy& study) {
   for (const auto& e : study.experiment) ex[e.name] = {{"D", e.data}, {"u_D", e.u_data}, {"note", e.note}};
   j["experiment"] = ex;
   j["orders"] = json::array();
+  j["peer_series"] = json::array();
   for (const auto& o : study.orders) {
     json oj;
-    oj["order"] = o.order;
+    if (o.native) oj["order"] = o.order;
+    oj["series"] = o.series;
+    oj["solver"] = o.solver;
     oj["runs"] = o.runs;
     oj["cell_m"] = o.cell_m;
     oj["h_m"] = o.h_m;
@@ -366,11 +390,18 @@ json to_json(const DambreakGridStudy& study) {
       qs[s.name] = std::move(q);
     }
     oj["quantities"] = std::move(qs);
-    j["orders"].push_back(std::move(oj));
+    j[o.native ? "orders" : "peer_series"].push_back(std::move(oj));
   }
   j["skipped"] = study.skipped;
   return j;
 }
+
+namespace {
+/// The V&V 20 table's first cell: the order of a wcbsmpm series, another solver's series name (escaped: it is data).
+std::string series_cell(const OrderGridStudy& o) {
+  return o.native ? std::to_string(o.order) : md_cell(md_text(o.series));
+}
+}  // namespace
 
 std::string grid_study_markdown(const DambreakGridStudy& study) {
   std::string md;
@@ -386,7 +417,8 @@ std::string grid_study_markdown(const DambreakGridStudy& study) {
                  "refined; see `grid_study.json`). h = √(hx·hy) of each grid.\n\n",
                  study.formal_order);
   for (const auto& o : study.orders) {
-    fmt::format_to(out, "## q = {}: grid convergence\n\n", o.order);
+    fmt::format_to(out, "## {}: grid convergence\n\n",
+                   o.native ? o.name() : md_text(o.series) + " (" + md_text(o.solver) + ")");
     std::string head = "| SRQ | unit |", rule = "|---|---|";
     for (auto it = o.cell_m.rbegin(); it != o.cell_m.rend(); ++it) {
       head += fmt::format(" Δ = {:g} m |", *it);
@@ -440,13 +472,13 @@ std::string grid_study_markdown(const DambreakGridStudy& study) {
   for (const auto& o : study.orders)
     for (const auto& s : o.quantities) {
       if (!s.validation) {
-        fmt::format_to(out, "| {} | {:g} | {} | {} | {} | | | | | | | no row | {} |\n", o.order, o.cell_m.front(),
+        fmt::format_to(out, "| {} | {:g} | {} | {} | {} | | | | | | | no row | {} |\n", series_cell(o), o.cell_m.front(),
                        s.name, num(s.grids.front().value), num(s.experiment.data), s.no_validation);
         continue;
       }
       const QuantityValidation& v = *s.validation;
       const ValidationComparison& c = v.comparison;
-      fmt::format_to(out, "| {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", o.order,
+      fmt::format_to(out, "| {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", series_cell(o),
                      o.cell_m.front(), s.name, num(c.simulation), num(c.data), num(c.comparison_error, "{:+.3g}"),
                      num(c.u_num, "{:.3g}"), v.u_input_measured ? num(c.u_input, "{:.3g}") : "—",
                      v.u_data_available ? num(c.u_data, "{:.3g}") : "—", num(c.u_val, "{:.3g}"),

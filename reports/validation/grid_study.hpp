@@ -49,9 +49,13 @@ struct GridStudyOptions {
 struct RunQuantities {
   std::string label, folder;
   int order = 0;
-  double cell_m = 0.0;  ///< nominal Δ (case.domain.cell), m
+  double cell_m = 0.0;  ///< nominal Δ (case.domain.cell, run.json "resolution_m"), m
   double h_m = 0.0;     ///< representative cell size handed to grid_convergence(), m
   std::vector<QuantityValue> values;
+  /// The refinement series the run belongs to (run.json "series"); "" means "wcbsmpm-q<order>".
+  std::string series;
+  std::string solver = "wcbsmpm";
+  bool native = true;  ///< a wcbsmpm run (RunSettings::native)
 };
 
 /// The V&V 20 comparison of one SRQ at the finest grid of its order (validation_uncertainty.hpp: k = 2;
@@ -90,8 +94,14 @@ struct QuantityGridStudy {
   std::string no_validation;                     ///< why `validation` is absent ("" when it is there)
 };
 
+/// One refinement series over its grids: a basis order of wcbsmpm's runs, or another solver's series.
 struct OrderGridStudy {
-  int order = 0;
+  int order = 0;        ///< the B-spline order of a wcbsmpm series (0 for another solver's)
+  std::string series;   ///< e.g. "wcbsmpm-q2", "pysph-wcsph"; "" for a wcbsmpm order means "wcbsmpm-q<order>"
+  std::string solver;
+  bool native = true;   ///< wcbsmpm's own runs
+  /// "q = 2" for a wcbsmpm order, the series name otherwise.
+  std::string name() const;
   std::vector<std::string> runs;  ///< labels, fine → coarse
   std::vector<double> cell_m;     ///< fine → coarse
   std::vector<double> h_m;
@@ -102,7 +112,9 @@ struct DambreakGridStudy {
   double formal_order = dambreak_study::formal_order;
   std::vector<QuantityDescription> definitions;  ///< filled by dambreak_grid_study
   std::vector<ExperimentalValue> experiment;
-  std::vector<OrderGridStudy> orders;  ///< every order with ≥ dambreak_study::min_grids cell sizes, ascending
+  /// Every series with ≥ dambreak_study::min_grids resolutions: wcbsmpm's orders ascending, then the other
+  /// solvers' series by name.
+  std::vector<OrderGridStudy> orders;
   std::vector<std::string> skipped;    ///< runs and orders not in the study, with the reason
 };
 
@@ -123,15 +135,18 @@ struct UsedUncertainty {
 /// report's pointwise bands (report/gauge_uncertainty.hpp).
 UsedUncertainty used_uncertainty(const GridConvergence& convergence);
 
-/// The SRQ `name` of order `order` in the study, nullptr if absent.
+/// The SRQ `name` of wcbsmpm's order `order` in the study, nullptr if absent.
 const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, int order, const std::string& name);
+/// The SRQ `name` of the series `series` in the study, nullptr if absent.
+const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, const std::string& series,
+                                       const std::string& name);
 
 /// q.u_num at the grid of nominal Δ = cell_m (same_cell), NaN if that Δ is not in the study.
 double u_num_at(const QuantityGridStudy& q, double cell_m);
 
-/// The study on SRQ values already computed: runs grouped by order, orders with ≥ 3 cell sizes studied.
+/// The study on SRQ values already computed: runs grouped by series, series with ≥ 3 resolutions studied.
 /// Every run must list the same SRQ names in the same order. \throws std::runtime_error for two runs
-/// with the same order and Δ (an exact duplicate) or differing SRQ lists.
+/// of one series at the same Δ (an exact duplicate) or differing SRQ lists.
 DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::vector<ExperimentalValue>& experiment,
                              const GridStudyOptions& options = {});
 
@@ -141,13 +156,14 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
 /// tank hx = 0.04025, 0.019877, 0.01 m at Δ = 0.04, 0.02, 0.01 m and hy = Δ.
 double representative_cell_size(const RunSettings& settings);
 
-/// The study on run folders: runs of the paper's set-up (RunSettings::is_paper_setup, status
-/// "completed") are grouped by order; other runs are listed in `skipped`. D, u_D from the experiment
+/// The study on run folders: runs in their refinement series (RunSettings::in_series: any solver's run, a
+/// wcbsmpm run in the paper's set-up; status "completed") are grouped by series, refined by their resolution
+/// (Δ, run.json "resolution_m"); other runs are listed in `skipped`. D, u_D from the experiment
 /// (wall L* of the first such run). \throws as grid_study.
 DambreakGridStudy dambreak_grid_study(const std::vector<RunData>& runs, const Experiment& experiment,
                                       const GridStudyOptions& options = {});
 
-/// Per order, per SRQ: the grids' Δ, h and values, p, type, extrapolated value, GCI, U and "U_per_grid",
+/// "orders": wcbsmpm's series, "peer_series": the other solvers'. Per series, per SRQ: the grids' Δ, h and values, p, type, extrapolated value, GCI, U and "U_per_grid",
 /// "u_num" (per grid), "reliable", "no_reliable_estimate", "u_input", note, D and the V&V 20 row ("E",
 /// "u_num", "u_input", "u_D", "u_val", "k", "interval", "verdict" PASS/FAIL/INCONCLUSIVE, "meaning"). NaN is
 /// written as null.

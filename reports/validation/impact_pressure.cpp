@@ -52,19 +52,34 @@ PressureRecord load_pressure_record(const std::string& folder) {
   PressureRecord r;
   const std::string path = (std::filesystem::path(folder) / "pressure.csv").string();
   if (!std::filesystem::exists(path)) return r;
-  r.t_star = verification::read_column(path, "T_star");
-  const std::vector<double> t = verification::read_column(path, "t");
+  r.t_star = tables::read_column(path, "T_star");
+  const std::vector<double> t = tables::read_column(path, "t");
   if (t.size() >= 2) r.interval_s = t[1] - t[0];
   for (const char* s : sensors) {
-    r.mean[s] = verification::read_column(path, std::string("Pmean_") + s);
+    r.mean[s] = tables::read_column(path, std::string("Pmean_") + s);
   }
   return r;
 }
 
+PressureRecord pressure_record(const RunData& run) {
+  if (std::filesystem::exists(std::filesystem::path(run.folder) / "pressure.csv")) return load_pressure_record(run.folder);
+  PressureRecord r;
+  if (run.wall_pressure_pa.empty()) return r;
+  for (const char* s : sensors)
+    if (!run.wall_pressure_pa.count(s))
+      throw std::runtime_error(run.folder + "/probes.csv: header: P_" + std::string(s) +
+                               " missing: the wall pressure comes as P_S1…P_S4 together");
+  r.t_star = run.front.t_star;
+  const double seconds_per_t_star = std::sqrt(run.settings.h0_m / run.settings.gravity_m_per_s2);
+  if (r.t_star.size() >= 2) r.interval_s = (r.t_star[1] - r.t_star[0]) * seconds_per_t_star;
+  r.mean = run.wall_pressure_pa;
+  return r;
+}
+
 std::map<std::string, PeakPercentiles> read_peak_percentiles(const std::string& path) {
-  const auto names = verification::read_text_column(path, "sensor");
-  const auto z = verification::read_column(path, "z_mm"), lo = verification::read_column(path, "P_star_p2_5"),
-             med = verification::read_column(path, "P_star_median"), hi = verification::read_column(path, "P_star_p97_5");
+  const auto names = tables::read_text_column(path, "sensor");
+  const auto z = tables::read_column(path, "z_mm"), lo = tables::read_column(path, "P_star_p2_5"),
+             med = tables::read_column(path, "P_star_median"), hi = tables::read_column(path, "P_star_p97_5");
   std::map<std::string, PeakPercentiles> peaks;
   for (std::size_t i = 0; i < names.size(); ++i) peaks[names[i]] = {1e-3 * z[i], lo[i], med[i], hi[i]};
   return peaks;
@@ -72,7 +87,7 @@ std::map<std::string, PeakPercentiles> read_peak_percentiles(const std::string& 
 
 ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double h0_m, double g, double rho0,
                              const std::vector<double>& wall_depth_t_star, const std::vector<double>& wall_depth_h_star,
-                             const verification::PressureBand& band, const std::map<std::string, PeakPercentiles>& peaks,
+                             const tables::PressureBand& band, const std::map<std::string, PeakPercentiles>& peaks,
                              const ImpactDefinitions& d) {
   ImpactMetrics m;
   m.present = record.t_star.size() >= 2 && record.interval_s > 0.0;

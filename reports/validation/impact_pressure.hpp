@@ -4,6 +4,7 @@
 #pragma once
 
 #include "reference_table.hpp"
+#include "validation/run_folder.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,11 @@ struct PressureRecord {
 /// Reads folder/pressure.csv; an empty record (no t_star) if the run has none. \throws std::runtime_error on a file
 /// that exists but cannot be read as a table.
 PressureRecord load_pressure_record(const std::string& folder);
+
+/// The pressure record of a run: a wcbsmpm run's pressure.csv, else probes.csv's P_S1…P_S4 (run format: each
+/// sample taken as the mean over its interval); an empty record when the run has neither. \throws
+/// std::runtime_error naming probes.csv when it has some of P_S1…P_S4 but not all four.
+PressureRecord pressure_record(const RunData& run);
 
 /// The experiment's peak percentiles per sensor (reference_data/…/pressure_peak_percentiles.csv), P*.
 struct PeakPercentiles {
@@ -89,7 +95,7 @@ struct ImpactMetrics {
 /// band the S2 percentile table (Fig. 31); peaks Table 2.
 ImpactMetrics impact_metrics(const PressureRecord& record, double cell_m, double h0_m, double g, double rho0,
                              const std::vector<double>& wall_depth_t_star, const std::vector<double>& wall_depth_h_star,
-                             const verification::PressureBand& band, const std::map<std::string, PeakPercentiles>& peaks,
+                             const tables::PressureBand& band, const std::map<std::string, PeakPercentiles>& peaks,
                              const ImpactDefinitions& d = {});
 
 /// One sensor's series as impact_metrics compares it: P* of the run's Pmean (the "raw" reading) and the centred

@@ -10,7 +10,7 @@ namespace wcbsmpm::validation {
 double value_at(const Series& curve, double t_star) {
   const auto& t = curve.t_star;
   if (t.empty() || !(t_star >= t.front() && t_star <= t.back())) return not_found;
-  return verification::interpolate_linear(curve, t_star);
+  return tables::interpolate_linear(curve, t_star);
 }
 
 CurveDifference curve_difference(const Series& model, const Series& reference, Window window) {

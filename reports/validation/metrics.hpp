@@ -11,7 +11,7 @@ namespace wcbsmpm::validation {
 
 /// A curve value(T*) with strictly increasing T* (an experimental table or a
 /// column of a run's probes.csv).
-using Series = verification::ReferenceSeries;
+using Series = tables::ReferenceSeries;
 
 inline constexpr double not_found = std::numeric_limits<double>::quiet_NaN();
 

@@ -99,44 +99,124 @@ RunSettings settings_from_case(const json& c) {
   return s;
 }
 
+namespace {
+
+/// run.json of a wcbsmpm folder that has none (written before the format): what its manifest states.
+RunDescription description_from_manifest(const RunSettings& s, const RunCost& cost, const json& manifest) {
+  RunDescription d;
+  d.solver = "wcbsmpm";
+  if (manifest.contains("solver") && manifest["solver"].is_object() && manifest["solver"].contains("version") &&
+      manifest["solver"]["version"].is_string())
+    d.solver += " " + manifest["solver"]["version"].get<std::string>();
+  d.case_key = lobovsky2014_h300.key;
+  d.dimension = s.dim;
+  d.resolution_m = s.cell_m;
+  d.series = fmt::format("wcbsmpm-q{}", s.order);
+  d.release = s.has_gate && s.gate_speed_m_per_s > 0.0 ? "gate" : "instantaneous";
+  if (d.release == "gate") d.gate_speed_m_per_s = s.gate_speed_m_per_s;
+  d.bspline_order = s.order;
+  d.particle_spacing_m = s.spacing_x_m / s.particles_per_cell;
+  d.wall_standoff_m = 0.5 * d.particle_spacing_m;
+  d.wall_time_s = cost.wall_time_s;
+  d.n_steps = cost.n_steps;
+  d.n_particles = cost.n_particles;
+  d.threads = cost.threads;
+  return d;
+}
+
+/// The settings of another solver's run: what run.json states, the tank of its case.
+RunSettings settings_from_description(const RunDescription& d) {
+  RunSettings s;
+  s.native = false;
+  s.solver = d.solver;
+  s.series = d.series;
+  s.dim = d.dimension;
+  s.states_order = d.bspline_order.has_value();
+  s.order = d.bspline_order.value_or(0);
+  s.cell_m = d.resolution_m;
+  s.spacing_x_m = d.resolution_m;
+  s.particles_per_cell = 0;
+  s.tank_length_m = d.known_case().tank_length_m;
+  s.tank_height_m = d.known_case().tank_height_m;
+  s.h0_m = d.known_case().h0_m;
+  s.has_gate = d.release == "gate";
+  s.gate_speed_m_per_s = s.has_gate && std::isfinite(d.gate_speed_m_per_s) ? d.gate_speed_m_per_s : 0.0;
+  s.wall_standoff_m = d.wall_standoff_m;
+  return s;
+}
+
+Series column(const ProbeTable& t, const std::string& name) { return Series{name, t.at("T_star"), t.at(name)}; }
+
+}  // namespace
+
 RunData load_run(const std::string& folder) {
   RunData r;
   r.folder = folder;
   const std::string manifest_path = folder + "/manifest.json";
-  std::ifstream in(manifest_path);
-  if (!in) fail(manifest_path, "cannot open");
-  json m;
-  try {
-    m = json::parse(in);
-  } catch (const json::exception& e) {
-    fail(manifest_path, e.what());
-  }
-  r.settings = settings_from_case(at(m, {"case"}, manifest_path));
-  const json& spacing = at(m, {"grid", "spacing_m"}, manifest_path);
-  if (!spacing.is_array() || spacing.empty()) fail(manifest_path, "grid.spacing_m is not an array");
-  r.settings.spacing_x_m = spacing[0].get<double>();
-  r.status = at(m, {"status"}, manifest_path).get<std::string>();
-  r.cost.ms_per_step = number(m, {"ms_per_step"}, manifest_path);
-  r.cost.wall_time_s = number(m, {"wall_time_s"}, manifest_path);
-  r.cost.n_steps = static_cast<long long>(number(m, {"n_steps"}, manifest_path));
-  r.cost.threads = static_cast<int>(number(m, {"threads"}, manifest_path));
-  r.cost.n_particles = static_cast<long long>(number(m, {"n_particles"}, manifest_path));
-
-  const std::string variant = r.settings.variant();
-  r.label = fmt::format("q{}_d{:g}{}{}", r.settings.order, r.settings.cell_m, variant.empty() ? "" : "_", variant);
-
+  const std::string description_path = folder + "/run.json";
   const std::string probes = folder + "/probes.csv";
-  const auto t = verification::read_column(probes, "T_star");
-  r.front = Series{"L_star", t, verification::read_column(probes, "L_star")};
-  const bool robust = verification::has_column(probes, "L_star_depth");
-  if (robust) r.front_depth = Series{"L_star_depth", t, verification::read_column(probes, "L_star_depth")};
-  for (const auto& g : at(m, {"case", "gauge"}, manifest_path)) {
-    const std::string name = at(g, {"name"}, manifest_path + " case.gauge[]").get<std::string>();
-    r.gauges[name] = Series{"H_" + name, t, verification::read_column(probes, "H_" + name)};
-    if (robust) r.gauges_volume[name] = Series{"Hvol_" + name, t, verification::read_column(probes, "Hvol_" + name)};
+  if (!fs::exists(manifest_path) && !fs::exists(description_path))
+    fail(folder, "neither run.json (the run format, docs/run_format.md) nor manifest.json (wcbsmpm run)");
+  if (!fs::exists(probes)) fail(probes, "cannot open");
+
+  std::vector<std::string> gauge_names;
+  if (fs::exists(manifest_path)) {
+    std::ifstream in(manifest_path);
+    if (!in) fail(manifest_path, "cannot open");
+    json m;
+    try {
+      m = json::parse(in);
+    } catch (const json::exception& e) {
+      fail(manifest_path, e.what());
+    }
+    if (!m.is_object()) fail(manifest_path, "not an object");
+    r.settings = settings_from_case(at(m, {"case"}, manifest_path));
+    const json& spacing = at(m, {"grid", "spacing_m"}, manifest_path);
+    if (!spacing.is_array() || spacing.empty() || !spacing[0].is_number())
+      fail(manifest_path, "grid.spacing_m is not an array of numbers");
+    r.settings.spacing_x_m = spacing[0].get<double>();
+    r.status = at(m, {"status"}, manifest_path).get<std::string>();
+    r.cost.ms_per_step = number(m, {"ms_per_step"}, manifest_path);
+    r.cost.wall_time_s = number(m, {"wall_time_s"}, manifest_path);
+    r.cost.n_steps = static_cast<long long>(number(m, {"n_steps"}, manifest_path));
+    r.cost.threads = static_cast<int>(number(m, {"threads"}, manifest_path));
+    r.cost.n_particles = static_cast<long long>(number(m, {"n_particles"}, manifest_path));
+    r.description = fs::exists(description_path) ? read_run_description(description_path)
+                                                 : description_from_manifest(r.settings, r.cost, m);
+    r.settings.series = r.description.series;  // the solver stays "wcbsmpm", whatever version wrote the run
+    const std::string variant = r.settings.variant();
+    r.label = fmt::format("q{}_d{:g}{}{}", r.settings.order, r.settings.cell_m, variant.empty() ? "" : "_", variant);
+    for (const auto& g : at(m, {"case", "gauge"}, manifest_path))
+      gauge_names.push_back(at(g, {"name"}, manifest_path + " case.gauge[]").get<std::string>());
+  } else {
+    r.description = read_run_description(description_path);
+    r.settings = settings_from_description(r.description);
+    r.status = "completed";  // a folder of the format is a finished run
+    r.cost.wall_time_s = r.description.wall_time_s;
+    r.cost.n_steps = r.description.n_steps;
+    r.cost.n_particles = r.description.n_particles;
+    r.cost.threads = r.description.threads;
+    r.cost.ms_per_step = std::isfinite(r.description.wall_time_s) && r.description.n_steps > 0
+                             ? 1e3 * r.description.wall_time_s / static_cast<double>(r.description.n_steps)
+                             : std::numeric_limits<double>::quiet_NaN();
+    r.label = fmt::format("{}_d{:g}", r.description.series, r.description.resolution_m);
   }
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (!(t[i] > t[i - 1])) fail(probes, "T_star is not strictly increasing");
+
+  const ProbeTable table = read_probe_table(probes);
+  if (gauge_names.empty())
+    for (const auto& c : table.columns)
+      if (c.rfind("H_", 0) == 0) gauge_names.push_back(c.substr(2));
+  r.front = column(table, "L_star");
+  const bool robust = table.has("L_star_depth");
+  if (robust) r.front_depth = column(table, "L_star_depth");
+  for (const auto& name : gauge_names) {
+    if (!table.has("H_" + name)) fail(probes, "header: column H_" + name + " of gauge " + name + " missing");
+    r.gauges[name] = column(table, "H_" + name);
+    if (robust && table.has("Hvol_" + name)) r.gauges_volume[name] = column(table, "Hvol_" + name);
+    else if (robust && r.settings.native) fail(probes, "header: column Hvol_" + name + " missing");
+  }
+  for (const char* sensor : {"S1", "S2", "S3", "S4"})
+    if (table.has(std::string("P_") + sensor)) r.wall_pressure_pa[sensor] = table.at(std::string("P_") + sensor);
 
   const fs::path snapshots = fs::path(folder) / "snapshots";
   if (fs::is_directory(snapshots))
@@ -173,10 +253,10 @@ Snapshot read_snapshot(const std::string& path) {
   Snapshot s;
   s.time_s = snapshot_time(path);
   if (std::isnan(s.time_s)) fail(path, "first line does not state 't = <seconds> s'");
-  s.x = verification::read_column(path, "x");
-  s.y = verification::read_column(path, "y");
-  s.vx = verification::read_column(path, "vx");
-  s.vy = verification::read_column(path, "vy");
+  s.x = tables::read_column(path, "x");
+  s.y = tables::read_column(path, "y");
+  s.vx = tables::read_column(path, "vx");
+  s.vy = tables::read_column(path, "vy");
   return s;
 }
 

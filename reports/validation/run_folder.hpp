@@ -1,11 +1,14 @@
-// A solver run folder (probes.csv + manifest.json) read into the curves and settings the validation needs.
+// A run folder read into the curves and settings the validation needs: any solver's folder of the run format
+// (probes.csv + run.json, run_format.hpp), or a `wcbsmpm run` folder, whose manifest.json gives the full case.
 #pragma once
 
 #include "validation/metrics.hpp"
+#include "validation/run_format.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,8 +20,9 @@ namespace wcbsmpm::validation {
 inline constexpr double same_cell_m = 1e-9;
 inline bool same_cell(double a_m, double b_m) { return std::abs(a_m - b_m) < same_cell_m; }
 
-/// The settings of a run that the metrics and claims depend on, read from
-/// the manifest's resolved "case" (so --set overrides are taken into account).
+/// The settings of a run that the metrics and claims depend on. For a `wcbsmpm run` folder they are read from
+/// the manifest's resolved "case" (so --set overrides are taken into account); for any other solver's folder
+/// from run.json, and what run.json does not state is left at 0 (native false).
 struct RunSettings {
   int order = 0;                  ///< case.basis.order
   double cell_m = 0.0;            ///< case.domain.cell, the nominal Δ (m)
@@ -41,15 +45,27 @@ struct RunSettings {
   std::string placement = "uniform";        ///< case.block[0].placement
   double bed_drag = 0.0;                    ///< case.walls.bed_drag, C_f (0: the paper's slip bed)
   int dim = 2;
+  /// The solver and refinement series (run.json "solver", "series"); a wcbsmpm run's series is
+  /// "wcbsmpm-q<order>" unless its run.json names another.
+  std::string solver = "wcbsmpm";
+  std::string series;
+  bool native = true;        ///< a `wcbsmpm run` folder (manifest.json): the full case is known
+  bool states_order = true;  ///< `order` is a B-spline order (a wcbsmpm run, or run.json's "bspline_order")
+  /// Distance (m) from the right wall at which the front stands when the water is against it (run.json
+  /// "wall_standoff_m"); NaN: half the initial particle spacing, where a wcbsmpm particle's centre is then.
+  double wall_standoff_m = std::numeric_limits<double>::quiet_NaN();
 
   /// L* of the downstream wall, tank_length / h0.
   double wall_l_star() const { return tank_length_m / h0_m; }
-  /// L* at which the front particle touches the wall: its centre is half an
-  /// initial particle spacing from the wall, as the first particles are from
-  /// the left wall at t = 0.
+  /// L* at which the front touches the wall: the wall less the standoff; by default a front particle's centre
+  /// is half an initial particle spacing from the wall, as the first particles are from the left wall at t = 0.
   double wall_contact_l_star() const {
-    return (tank_length_m - 0.5 * spacing_x_m / particles_per_cell) / h0_m;
+    const double standoff = std::isnan(wall_standoff_m) ? 0.5 * spacing_x_m / particles_per_cell : wall_standoff_m;
+    return (tank_length_m - standoff) / h0_m;
   }
+  /// A member of its refinement series: any solver's run as its run.json states it; a wcbsmpm run only in the
+  /// paper's set-up (its sensitivity variants are not refinement studies).
+  bool in_series() const { return !native || is_paper_setup(); }
   /// The paper's set-up (SPEC §3.1) apart from order and Δ: gate at 2 m/s,
   /// c = 100 m/s, fixed Δt = 1e-5 s, unclamped pressure, 2 particles per cell, 2D,
   /// with SPEC §2.4's boundary model (gate contact at the extent, separable walls,
@@ -76,7 +92,8 @@ struct Snapshot {
 
 struct RunData {
   std::string folder;
-  std::string label;  ///< e.g. "q2_d0.02" or "q2_d0.02_gate0" for a variant
+  std::string label;  ///< e.g. "q2_d0.02", "q2_d0.02_gate0" for a variant, "<series>_d<resolution>" for a peer
+  RunDescription description;  ///< run.json (for a wcbsmpm folder without one: what its manifest implies)
   RunSettings settings;
   RunCost cost;
   std::string status;  ///< manifest "status"
@@ -86,13 +103,16 @@ struct RunData {
   /// L_star_depth and the volume depth at each gauge, Hvol_<gauge> (solver/include/wcbsmpm/probes.hpp).
   Series front_depth;
   std::map<std::string, Series> gauges_volume;
+  /// probes.csv's P_<sensor> (Pa) at front.t_star, for the sensors S1–S4 it has.
+  std::map<std::string, std::vector<double>> wall_pressure_pa;
   std::vector<std::string> snapshot_files;  ///< snapshots/*.csv, sorted
 };
 
-/// Reads folder/manifest.json and folder/probes.csv (columns T_star, L_star,
-/// H_<gauge> for every gauge of the case; L_star_depth and Hvol_<gauge> if
-/// the run has them). \throws std::runtime_error naming
-/// the file and key on a missing file, key or column.
+/// Reads a run folder. With folder/manifest.json (a `wcbsmpm run` folder): the manifest, run.json if there, and
+/// probes.csv with H_<gauge> for every gauge of the case. Without it: run.json (run_format.hpp) and probes.csv
+/// with the columns it has (H_<gauge> for any gauge, L_star_depth and Hvol_<gauge> if given). probes.csv is
+/// checked by read_probe_table. \throws std::runtime_error with one line naming the file and the key, row or
+/// column on a missing file, key or column or a value it refuses.
 RunData load_run(const std::string& folder);
 
 /// Settings from the manifest's "case" object. \throws std::runtime_error naming the key.

@@ -4,6 +4,7 @@
 #include "wcbsmpm/checkpoint.hpp"
 #include "wcbsmpm/log.hpp"
 #include "wcbsmpm/output.hpp"
+#include "wcbsmpm/run_description.hpp"
 #include "wcbsmpm/pressure_recorder.hpp"
 #include "wcbsmpm/probes.hpp"
 #include "wcbsmpm/setup.hpp"
@@ -54,7 +55,7 @@ void prepare_output_folder(const std::filesystem::path& out, bool restarting) {
   namespace fs = std::filesystem;
   fs::create_directories(out / "snapshots");
   for (const char* stale : {"probes.csv", "probes.partial.csv", "pressure.csv", "pressure.partial.csv", "particles.pvd",
-                            "manifest.json"})
+                            "manifest.json", "run.json"})
     fs::remove(out / stale);
   if (restarting) return;
   // A new run: the snapshots of an earlier run in this folder would mix with this one's.
@@ -174,6 +175,9 @@ void complete_manifest(nlohmann::json& manifest, const std::filesystem::path& ou
   manifest["ms_per_step"] = summary.ms_per_step;
   manifest["snapshots"] = index.size();
   finish_manifest(manifest, out, index, "completed", "");
+  // run.json last: a folder with one is a finished run of the format (docs/run_format.md).
+  const nlohmann::json description = run_description(manifest);
+  if (!description.is_null()) write_file_atomically(out / "run.json", description.dump(2) + "\n");
 }
 
 // An interrupted run: the state after a whole step goes to out/checkpoint.bin (a restart from it continues

@@ -22,7 +22,7 @@ ConvergenceStudy load_study(const std::string& study, const std::string& table) 
 }
 
 std::vector<double> level_column(const std::string& study, const std::string& column) {
-  return read_column((study_folder(study) / "levels.csv").string(), column);
+  return tables::read_column((study_folder(study) / "levels.csv").string(), column);
 }
 
 std::string describe(const std::string& study, const ConvergenceStudy& s) {

@@ -22,7 +22,7 @@ nlohmann::json read_manifest(const std::string& directory) {
 
 }  // namespace
 
-std::vector<double> RunOutputs::probe(const std::string& column) const { return read_column(directory_ + "/probes.csv", column); }
+std::vector<double> RunOutputs::probe(const std::string& column) const { return tables::read_column(directory_ + "/probes.csv", column); }
 
 std::string RunOutputs::status() const { return read_manifest(directory_)["status"].get<std::string>(); }
 
@@ -32,9 +32,9 @@ long long RunOutputs::n_steps() const { return read_manifest(directory_)["n_step
 
 Snapshot RunOutputs::snapshot(long long step) const {
   const std::string path = directory_ + fmt::format("/snapshots/particles_{:09d}.csv", step);
-  const std::vector<double> id = read_column(path, "id");
-  const std::vector<double> x = read_column(path, "x"), y = read_column(path, "y"), speed = read_column(path, "speed"),
-                            p = read_column(path, "p");
+  const std::vector<double> id = tables::read_column(path, "id");
+  const std::vector<double> x = tables::read_column(path, "x"), y = tables::read_column(path, "y"), speed = tables::read_column(path, "speed"),
+                            p = tables::read_column(path, "p");
   const std::size_t n = id.size();
   Snapshot s;
   s.x.assign(n, std::nan(""));

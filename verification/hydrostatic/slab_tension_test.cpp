@@ -14,10 +14,10 @@
 
 namespace {
 
-using wcbsmpm::verification::read_column;
+using wcbsmpm::tables::read_column;
 
 double largest_vz(const std::string& run) {
-  const auto vz = read_column(std::string(WCBSMPM_RUNS_DIR) + "/" + run + "/probes.csv", "max_abs_vz");
+  const auto vz = wcbsmpm::tables::read_column(std::string(WCBSMPM_RUNS_DIR) + "/" + run + "/probes.csv", "max_abs_vz");
   return vz.empty() ? -1.0 : *std::max_element(vz.begin(), vz.end());
 }
 

@@ -131,7 +131,7 @@ TEST_P(Interrupt, StopsAtAStepThatTakesOutputsAndRestartsToTheUninterruptedRun) 
   EXPECT_EQ(manifest["status"], "interrupted");
   EXPECT_EQ(manifest["n_steps"], 5000);
   EXPECT_NE(manifest["failure"].get<std::string>().find("stopped after step 5000"), std::string::npos);
-  const auto partial = wcbsmpm::verification::read_column((cut / "probes.partial.csv").string(), "t");
+  const auto partial = wcbsmpm::tables::read_column((cut / "probes.partial.csv").string(), "t");
   ASSERT_FALSE(partial.empty());
   EXPECT_NEAR(partial.back(), 0.05, 1e-9) << "the row due at the stop's step is in the checkpoint's rows";
   EXPECT_TRUE(fs::exists(cut / "snapshots/particles_000005000.vtu")) << "the snapshot due at the stop's step";
@@ -178,7 +178,7 @@ TEST_P(BlowUp, StopsWithinOneStepNamingStepAndTimeAndKeepsProbesReadable) {
   const auto manifest = nlohmann::json::parse(manifest_in);
   EXPECT_EQ(manifest["status"], "failed");
   // The probes written before the failure parse as a table.
-  const auto t = wcbsmpm::verification::read_column((out / "probes.partial.csv").string(), "t");
+  const auto t = wcbsmpm::tables::read_column((out / "probes.partial.csv").string(), "t");
   EXPECT_GE(t.size(), 1u);
   EXPECT_LE(manifest["n_steps"].get<long>(), static_cast<long>(0.25 / 4.0e-3) + 1);
 }

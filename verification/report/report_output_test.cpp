@@ -160,9 +160,9 @@ struct BenchTiming {
 
 std::map<std::tuple<int, int, long long>, BenchTiming> bench_ms() {
   const std::string p = (rt::report_dir() / "bench" / "bench.csv").string();
-  const auto dim = v::read_column(p, "dim"), order = v::read_column(p, "order"), cell = v::read_column(p, "cell"),
-             ms = v::read_column(p, "ms_per_step"), threads = v::read_column(p, "threads"),
-             low = v::read_column(p, "ms_per_step_low"), high = v::read_column(p, "ms_per_step_high");
+  const auto dim = wcbsmpm::tables::read_column(p, "dim"), order = wcbsmpm::tables::read_column(p, "order"), cell = wcbsmpm::tables::read_column(p, "cell"),
+             ms = wcbsmpm::tables::read_column(p, "ms_per_step"), threads = wcbsmpm::tables::read_column(p, "threads"),
+             low = wcbsmpm::tables::read_column(p, "ms_per_step_low"), high = wcbsmpm::tables::read_column(p, "ms_per_step_high");
   std::map<std::tuple<int, int, long long>, BenchTiming> m;
   for (std::size_t i = 0; i < dim.size(); ++i)
     if (threads[i] == 1)
@@ -545,9 +545,9 @@ TEST(ReportConvergence, EveryStudyOfTheSuiteHasItsTablesAndTheReportSaysWhichStu
 TEST(ReportGaugeUncertainty, TheBandIsTheFinestRunsGaugeValuesWithANonNegativeU) {
   const fs::path csv = rt::report_dir() / "figures" / "data" / "gauge_uncertainty.csv";
   ASSERT_TRUE(fs::exists(csv));
-  const auto order = v::read_column(csv.string(), "order"), cell = v::read_column(csv.string(), "cell_m");
-  const auto t = v::read_column(csv.string(), "T_star"), h = v::read_column(csv.string(), "H_star");
-  const auto u = v::read_column(csv.string(), "U");
+  const auto order = wcbsmpm::tables::read_column(csv.string(), "order"), cell = wcbsmpm::tables::read_column(csv.string(), "cell_m");
+  const auto t = wcbsmpm::tables::read_column(csv.string(), "T_star"), h = wcbsmpm::tables::read_column(csv.string(), "H_star");
+  const auto u = wcbsmpm::tables::read_column(csv.string(), "U");
   ASSERT_FALSE(order.empty());
   for (const double x : u) EXPECT_GE(x, 0.0);
   // Each row's H* is the finest run's own probe reading at that T*: look it up in the run's probes.csv.
@@ -561,7 +561,7 @@ TEST(ReportGaugeUncertainty, TheBandIsTheFinestRunsGaugeValuesWithANonNegativeU)
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  std::map<std::string, v::ReferenceSeries> probes;  // "q,cell,gauge" → the finest run's H* series
+  std::map<std::string, wcbsmpm::tables::ReferenceSeries> probes;  // "q,cell,gauge" → the finest run's H* series
   std::size_t checked = 0;
   for (std::size_t i = 0; std::getline(in, line); ++i) {
     std::vector<std::string> fields;
@@ -572,7 +572,7 @@ TEST(ReportGaugeUncertainty, TheBandIsTheFinestRunsGaugeValuesWithANonNegativeU)
     const std::string key = std::to_string(static_cast<int>(order[i])) + "," + fmt_cell(cell[i]);
     ASSERT_TRUE(finest.count(key)) << key;
     if (!probes.count(key + "," + name))
-      probes[key + "," + name] = v::read_two_column_table((finest[key] / "probes.csv").string(), "T_star", "H_" + name);
+      probes[key + "," + name] = wcbsmpm::tables::read_two_column_table((finest[key] / "probes.csv").string(), "T_star", "H_" + name);
     const auto& probe = probes[key + "," + name];
     const auto at = std::find_if(probe.t_star.begin(), probe.t_star.end(),
                                  [&](double x) { return std::abs(x - t[i]) <= 1e-5 * std::max(1.0, x); });
@@ -588,7 +588,7 @@ TEST(ReportGaugeUncertainty, Fig5HasTheBandExactlyAtTheStudysFinestCell) {
   // Quick mode: the study's finest grid (0.01 m, runs to T* = 2.86) is not a Δ the figures are drawn at, so no
   // Fig. 5 has a band; the full report draws it at Δ = 0.005 m.
   const fs::path csv = rt::report_dir() / "figures" / "data" / "gauge_uncertainty.csv";
-  const auto cell = v::read_column(csv.string(), "cell_m");
+  const auto cell = wcbsmpm::tables::read_column(csv.string(), "cell_m");
   ASSERT_FALSE(cell.empty());
   const std::string finest = fmt_cell(*std::min_element(cell.begin(), cell.end()));
   for (const auto& f : metrics()["figures"]) {
@@ -684,15 +684,15 @@ TEST(ReportImpactPressure, TheFig31FigureIsDrawnAtTheReportsCellWithEveryOrder) 
 TEST(ReportImpactPressure, FigureDataIsTheCentredMovingMeanOfTheRunsS2AndGivesTheTablesPeaks) {
   namespace val = wcbsmpm::validation;
   const fs::path list = rt::report_dir() / "figures" / "data" / "pressure_s2_files.csv";
-  const auto files = v::read_text_column(list.string(), "file");
-  const auto orders = v::read_column(list.string(), "order");
+  const auto files = wcbsmpm::tables::read_text_column(list.string(), "file");
+  const auto orders = wcbsmpm::tables::read_column(list.string(), "order");
   ASSERT_EQ(files.size(), 3u);
   const val::ImpactDefinitions d{};
   for (std::size_t f = 0; f < files.size(); ++f) {
     SCOPED_TRACE(files[f]);
     const std::string data = (rt::report_dir() / files[f]).string();
-    const auto t = v::read_column(data, "T_star"), raw = v::read_column(data, "P_star_raw"),
-               filtered = v::read_column(data, "P_star_filtered"), window = v::read_column(data, "window_samples");
+    const auto t = wcbsmpm::tables::read_column(data, "T_star"), raw = wcbsmpm::tables::read_column(data, "P_star_raw"),
+               filtered = wcbsmpm::tables::read_column(data, "P_star_filtered"), window = wcbsmpm::tables::read_column(data, "window_samples");
     // The run the file stands for, and its own inputs.
     const std::string cell = fmt_cell(metrics()["impact_pressure"]["figure"]["cell_m"].get<double>());
     const int q = static_cast<int>(orders[f]);
@@ -701,7 +701,7 @@ TEST(ReportImpactPressure, FigureDataIsTheCentredMovingMeanOfTheRunsS2AndGivesTh
     const double rho0 = c["fluid"].value("rho0", 1000.0), g = std::abs(c["gravity"][1].get<double>()),
                  h0 = c["reference"]["h0"].get<double>(), dx = c["domain"]["cell"].get<double>();
     const std::string pressure = (run / "pressure.csv").string();
-    const auto pt = v::read_column(pressure, "t"), pmean = v::read_column(pressure, "Pmean_S2");
+    const auto pt = wcbsmpm::tables::read_column(pressure, "t"), pmean = wcbsmpm::tables::read_column(pressure, "Pmean_S2");
     ASSERT_EQ(raw.size(), pmean.size());
     ASSERT_GE(pt.size(), 2u);
     // The window: one cell's crossing time at 2√(g h0), in samples of the 20 kHz record.

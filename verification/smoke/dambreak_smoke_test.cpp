@@ -13,12 +13,12 @@
 namespace {
 
 namespace fs = std::filesystem;
-using wcbsmpm::verification::read_column;
+using wcbsmpm::tables::read_column;
 
 std::string run_dir(const std::string& name) { return std::string(WCBSMPM_RUNS_DIR) + "/" + name; }
 
 std::vector<double> probe(const std::string& run, const std::string& column) {
-  return read_column(run_dir(run) + "/probes.csv", column);
+  return wcbsmpm::tables::read_column(run_dir(run) + "/probes.csv", column);
 }
 
 nlohmann::json manifest(const std::string& run) {

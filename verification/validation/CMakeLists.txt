@@ -72,3 +72,12 @@ gtest_discover_tests(impact_pressure_test PROPERTIES LABELS validation FIXTURES_
 wcbsmpm_gtest(claims_ledger_test validation claims_ledger_test.cpp)
 target_compile_definitions(claims_ledger_test PRIVATE WCBSMPM_LEDGER_DIR="${validation_ledger_dir}")
 gtest_discover_tests(claims_ledger_test PROPERTIES LABELS validation FIXTURES_REQUIRED validation_ledger_d002)
+
+# The run format dambreak-run/1 from the outside (docs/run_format.md): folders written by the test itself, the
+# malformed folders of bad_inputs/run_format with their one-line errors, and the escaping of run.json's text.
+wcbsmpm_gtest(run_format_test validation run_format_test.cpp)
+target_link_libraries(run_format_test PRIVATE wcbsmpm_validation)
+target_compile_definitions(run_format_test PRIVATE
+  WCBSMPM_VALIDATE="$<TARGET_FILE:wcbsmpm-validate>"
+  WCBSMPM_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../bad_inputs")
+gtest_discover_tests(run_format_test PROPERTIES LABELS "validation;reliability")

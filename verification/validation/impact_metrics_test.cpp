@@ -35,8 +35,8 @@ v::PressureRecord pulse_record(double amplitude, double centre, double width, do
   return r;
 }
 
-const wcbsmpm::verification::PressureBand& band() {
-  static const auto b = wcbsmpm::verification::read_pressure_band(std::string(WCBSMPM_REFERENCE_DIR) +
+const wcbsmpm::tables::PressureBand& band() {
+  static const auto b = wcbsmpm::tables::read_pressure_band(std::string(WCBSMPM_REFERENCE_DIR) +
                                                                   "/lobovsky2014_h300/pressure_S2_percentiles.csv");
   return b;
 }

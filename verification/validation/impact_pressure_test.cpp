@@ -47,7 +47,7 @@ const v::ImpactMetrics& impact(int order) {
     slot = std::make_unique<v::ImpactMetrics>(v::impact_metrics(
         v::load_pressure_record(folder), run.settings.cell_m, run.settings.h0_m, run.settings.gravity_m_per_s2,
         run.settings.rho0_kg_per_m3, wall->second.t_star, wall->second.value,
-        wcbsmpm::verification::read_pressure_band(reference + "/pressure_S2_percentiles.csv"),
+        wcbsmpm::tables::read_pressure_band(reference + "/pressure_S2_percentiles.csv"),
         v::read_peak_percentiles(reference + "/pressure_peak_percentiles.csv")));
   }
   return *slot;

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace wcbsmpm::verification {
+namespace wcbsmpm::tables {
 namespace {
 
 /// CSV dialect of the reference tables: ',' separated, no quoting, '#' comments.
@@ -21,7 +21,7 @@ using TableReader = io::CSVReader<N, io::trim_chars<' ', '\t'>, io::no_quote_esc
                                   io::throw_on_overflow, io::single_line_comment<'#'>>;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-    throw std::runtime_error("reference table '" + path + "': " + what);
+    throw std::runtime_error(path + ": " + what);
 }
 
 /// Parses one cell completely as a finite double (fccp alone would read "" as 0).
@@ -79,6 +79,31 @@ std::vector<double> read_column(const std::string& path, const std::string& colu
 
 std::vector<double> read_column_or_nan(const std::string& path, const std::string& column) {
     return read_numeric_column(path, column, true);
+}
+
+std::vector<std::string> read_header(const std::string& path) {
+    std::vector<std::string> names;
+    try {
+        io::LineReader in(path);
+        const char* line = nullptr;
+        while ((line = in.next_line()) != nullptr && line[0] == '#') {
+        }
+        if (line == nullptr) fail(path, "no header row");
+        const std::string_view header(line);
+        std::size_t begin = 0;
+        while (begin <= header.size()) {
+            const std::size_t end = std::min(header.find(',', begin), header.size());
+            std::string_view name = header.substr(begin, end - begin);
+            while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.remove_prefix(1);
+            while (!name.empty() && (name.back() == ' ' || name.back() == '\t' || name.back() == '\r'))
+                name.remove_suffix(1);
+            names.emplace_back(name);
+            begin = end + 1;
+        }
+    } catch (const io::error::base& e) {
+        fail(path, e.what());
+    }
+    return names;
 }
 
 bool has_column(const std::string& path, const std::string& column) {
@@ -163,4 +188,4 @@ double interpolate_linear(const ReferenceSeries& series, double t_star) {
     return series.value[i - 1] + w * (series.value[i] - series.value[i - 1]);
 }
 
-}  // namespace wcbsmpm::verification
+}  // namespace wcbsmpm::tables

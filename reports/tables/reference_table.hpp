@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace wcbsmpm::verification {
+namespace wcbsmpm::tables {
 
 /// One experimental curve value(T*), sampled at strictly increasing T*.
 struct ReferenceSeries {
@@ -31,6 +31,10 @@ std::vector<double> read_column(const std::string& path, const std::string& colu
 /// read_column, but an empty cell or "nan" reads as NaN (columns that may hold no value, e.g.
 /// bench.csv's timings of a run that failed before it was timed). \throws as read_column.
 std::vector<double> read_column_or_nan(const std::string& path, const std::string& column);
+
+/// The header row's column names, in file order (the first line that is not a '#' comment, split at ',',
+/// blanks trimmed). \throws std::runtime_error naming the file if it cannot be opened or has no header.
+std::vector<std::string> read_header(const std::string& path);
 
 /// Whether the table's header names the column. \throws std::runtime_error naming the file if it
 /// cannot be opened or has no header.
@@ -60,4 +64,4 @@ PressureBand read_pressure_band(const std::string& path);
 ///         (or its t_star and value sizes differ).
 double interpolate_linear(const ReferenceSeries& series, double t_star);
 
-}  // namespace wcbsmpm::verification
+}  // namespace wcbsmpm::tables
