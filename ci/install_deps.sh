@@ -7,12 +7,15 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libxml2-dev pkg-config
   libcmark-gfm-dev libcmark-gfm-extensions-dev
   gnuplot-nox
+  python3-numpy
 )
-# Optional groups: "fuzz" (clang and its libFuzzer runtime), "browser" (Chromium for the report test).
+# Optional groups: "fuzz" (clang and its libFuzzer runtime), "browser" (Chromium for the report test), "peer"
+# (PySPH, the peer solver of the main job, for Debian's /usr/bin/python3).
 for group in "$@"; do
   case "$group" in
     fuzz) packages+=(clang libclang-rt-14-dev) ;;
     browser) packages+=(chromium) ;;
+    peer) packages+=(python3-pysph) ;;
     *) echo "install_deps.sh: unknown group '$group'" >&2; exit 1 ;;
   esac
 done

@@ -3,4 +3,4 @@
 # (reports/generate_report.sh; arguments are passed on, e.g. --quick or --out DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash ci/install_deps.sh && exec bash reports/generate_report.sh "$@"
+bash ci/install_deps.sh peer && exec bash reports/generate_report.sh "$@"

@@ -330,6 +330,52 @@ else
   log "no $kernels_bin (WCBSMPM_BUILD_BENCHMARKS=OFF): the report's roofline says 'not measured'"
 fi
 
+# The peer solver (docs/run_format.md): PySPH's WCSPH, δ-SPH off and on, instantaneous release, in the run format
+# (peers/pysph/run_peer.sh). Full: four particle spacings for a grid study of each series; quick: the coarsest only.
+# A run is reused while its adapter scripts and spacing are unchanged. PySPH compiles each scheme's kernels into
+# ~/.pysph on first use: the coarsest run of each variant goes first, alone, so that two runs never compile the same.
+peer_dirs=()
+if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import pysph' 2>/dev/null; then
+  if [ $quick = 1 ]; then peer_dx="0.02"; else peer_dx="0.02 0.014 0.01 0.007"; fi
+  peer_hash=$(cat peers/pysph/*.py peers/pysph/run_peer.sh | sha256sum | cut -c1-32)
+  mkdir -p "$out/peers"
+  peer_list="$out/peers/todo.txt"
+  : > "$peer_list"
+  for variant in nodelta delta; do
+    series=pysph-wcsph; [ $variant = delta ] && series=pysph-wcsph-delta
+    for dx in $peer_dx; do
+      d="$out/peers/${series}_d$dx"
+      peer_dirs+=("$d")
+      if [ -f "$d/run.json" ] && [ "$(cat "$d.stamp" 2>/dev/null)" = "$peer_hash" ]; then
+        log "reuse  peer ${series}_d$dx"
+      else
+        rm -rf "$d" "$d.stamp"
+        echo "$dx $d $variant" >> "$peer_list"
+      fi
+    done
+  done
+  if [ -s "$peer_list" ]; then
+    log "peer solver: PySPH at dx = $peer_dx m, δ-SPH off and on ($(wc -l < "$peer_list") runs)"
+    peer_one() {  # DX DIR VARIANT
+      if bash peers/pysph/run_peer.sh "$1" "$2" "$3" > "$2.log" 2>&1; then echo "$peer_hash" > "$2.stamp"
+      else log "FAILED peer run $(basename "$2") (see $2.log)"; fi
+    }
+    # The coarsest run of each variant first, alone (the kernels' first compile), then the rest $jobs at a time.
+    for variant in nodelta delta; do
+      first=$(grep -m1 " $variant\$" "$peer_list" || true)
+      [ -n "$first" ] && peer_one $first && grep -vxF "$first" "$peer_list" > "$peer_list.rest" && mv "$peer_list.rest" "$peer_list"
+    done
+    export -f peer_one log; export peer_hash
+    [ -s "$peer_list" ] && xargs -P "$jobs" -L 1 bash -c 'peer_one "$@"' _ < "$peer_list"
+  fi
+  rm -f "$peer_list"
+  completed=()
+  for d in "${peer_dirs[@]}"; do [ -f "$d/run.json" ] && completed+=("$d"); done
+  peer_dirs=("${completed[@]}")
+else
+  log "no PySPH (Debian python3-pysph) for /usr/bin/python3: the report has no peer solver"
+fi
+
 log "metrics and claims"
 run_dirs=()  # the ledger's runs: every case to T* = 8 (the quick grid study's short runs stay out of it)
 grid_dirs=()
@@ -340,6 +386,7 @@ for r in "${runs[@]}"; do
   [ $quick = 1 ] && [[ ${r%%|*} == *_end0.5s ]] || run_dirs+=("$d")
 done
 [ ${#run_dirs[@]} -gt 0 ] || { echo "error: no completed run to report on" >&2; exit 1; }
+run_dirs+=("${peer_dirs[@]}")
 rm -f "$out/validation/grid_study.json" "$out/validation/grid_study.md" "$out/validation/grid_study_runs.txt"
 if [ $quick = 1 ]; then
   "$validate" "${run_dirs[@]}" --out "$out/validation" --reference reference_data --quiet

@@ -315,7 +315,10 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
       std::nullopt,
       {}};
   for (const auto& [key, series] : l.series_by_cell)
-    for (const auto& [sname, e] : series) {
+    for (const auto& item : series) {
+      // Named, not structured bindings: the lambda below captures them (clang 14 refuses captured bindings).
+      const std::string& sname = item.first;
+      const Entry& e = item.second;
       const double cell = Ledger::cell(key);
       const RunMetrics& literal = *e.metrics;
       const bool has_robust = literal.robust_rules != nullptr;

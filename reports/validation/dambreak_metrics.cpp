@@ -127,8 +127,11 @@ json to_json(const RunMetrics& m) {
   j["label"] = m.label;
   j["folder"] = m.folder;
   j["status"] = m.status;
-  j["paper_setup"] = s.is_paper_setup();
-  j["variant"] = s.variant();
+  j["solver"] = s.solver;
+  j["series"] = s.series;
+  j["native"] = s.native;
+  j["paper_setup"] = s.native && s.is_paper_setup();
+  j["variant"] = s.native ? s.variant() : std::string();
   j["settings"] = {{"order", s.order},
                    {"cell_m", s.cell_m},
                    {"spacing_x_m", s.spacing_x_m},

@@ -119,8 +119,10 @@ int main(int argc, char** argv) {
     m["definitions"] = v::to_json(definitions);
     m["experiment"]["front_arrival"] = v::to_json(arrival);
     for (const auto& [g, s] : scatter) m["experiment"]["scatter_etsin01_minus_etsin02"][g] = v::to_json(s);
+    // "runs": wcbsmpm's; "peer_runs": every other solver's (the same fields, with "solver" and "series").
     m["runs"] = nlohmann::json::array();
-    for (const auto& r : metrics) m["runs"].push_back(v::to_json(r));
+    m["peer_runs"] = nlohmann::json::array();
+    for (const auto& r : metrics) m[r.settings.native ? "runs" : "peer_runs"].push_back(v::to_json(r));
     nlohmann::json c;
     c["tool"] = "wcbsmpm-validate";
     c["runs"] = runs;
@@ -148,6 +150,8 @@ int main(int argc, char** argv) {
     }
     // The wall pressure sensors of the runs that have them: impact_pressure.json and .md.
     std::vector<v::ImpactRow> impacts;
+    std::vector<bool> impact_native;
+    std::vector<std::string> impact_series;
     const std::string reference_pressure = reference_dir + "/lobovsky2014_h300";
     const auto band = wcbsmpm::tables::read_pressure_band(reference_pressure + "/pressure_S2_percentiles.csv");
     const auto peaks = v::read_peak_percentiles(reference_pressure + "/pressure_peak_percentiles.csv");
@@ -161,13 +165,20 @@ int main(int argc, char** argv) {
                                       r.settings.rho0_kg_per_m3, wall != r.gauges.end() ? wall->second.t_star : none,
                                       wall != r.gauges.end() ? wall->second.value : none, band, peaks);
       impacts.push_back(std::move(row));
+      impact_native.push_back(r.settings.native);
+      impact_series.push_back(r.settings.series);
     }
     if (!impacts.empty()) {
       nlohmann::json p;
       p["tool"] = "wcbsmpm-validate";
-      for (const auto& row : impacts)
-        p["runs"].push_back({{"label", row.label}, {"order", row.order}, {"cell_m", row.cell_m},
-                             {"impact", v::to_json(row.metrics)}});
+      p["runs"] = nlohmann::json::array();
+      p["peer_runs"] = nlohmann::json::array();
+      for (std::size_t i = 0; i < impacts.size(); ++i)
+        p[impact_native[i] ? "runs" : "peer_runs"].push_back({{"label", impacts[i].label},
+                                                              {"order", impacts[i].order},
+                                                              {"cell_m", impacts[i].cell_m},
+                                                              {"series", impact_series[i]},
+                                                              {"impact", v::to_json(impacts[i].metrics)}});
       files.emplace_back("impact_pressure.json", p.dump(2) + "\n");
       files.emplace_back("impact_pressure.md", v::impact_markdown(impacts));
     }
