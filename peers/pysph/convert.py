@@ -17,7 +17,9 @@ The run's settings come from ``pysph_run_meta.json`` (written by
 dambreak_lobovsky_h300.py) and, if present, ``run_peer.json`` (written by
 run_peer.sh: total wall time, threads, host).
 
-    /usr/bin/python3 convert.py PYSPH_OUT_DIR RUN_DIR [--from-frames] [--gauge-band half|full]
+    /usr/bin/python3 convert.py PYSPH_OUT_DIR RUN_DIR [--from-frames] [--gauge-band full|half]
+
+The gauge band is +-dx by default (full), +-dx/2 with --gauge-band half.
 """
 
 import argparse
@@ -123,6 +125,11 @@ def build_run_json(meta, raw, peer, gauge_band, source):
         "sample_dt_s": meta["sample_dt"], "frame_dt_s": meta["frame_dt"],
         "gauge_band_half_width": "dx/2" if gauge_band == "half" else "dx",
         "spray_gap": "2 dx", "volume_depth_hat_half_width": "dx", "depth_front_min_depth_m": 0.015,
+        "gauge_band_reason": ("+-dx/2 is a knife edge on the initial lattice: for every dx dividing 0.3 m, H1 "
+                              "(x = 0.300) lies exactly between two particle columns, each dx/2 away, so "
+                              "rounding decides which particles count; +-dx always holds two columns and "
+                              "matches this project's solver, whose band of +-half a cell is +- one particle "
+                              "spacing at 2 particles per cell") if gauge_band == "full" else "as requested",
         "pressure_probe": "Shepard kernel average of the Tait pressure of rho within 2h of the sensor point",
         "end_time_s": meta["tf"],
     })
@@ -177,7 +184,7 @@ def build_run_json(meta, raw, peer, gauge_band, source):
     return run
 
 
-def convert(out_dir, run_dir, from_frames=False, gauge_band="half"):
+def convert(out_dir, run_dir, from_frames=False, gauge_band="full"):
     with open(os.path.join(out_dir, "pysph_run_meta.json")) as f:
         meta = json.load(f)
     peer = {}
@@ -205,8 +212,9 @@ def main(argv=None):
     ap.add_argument("pysph_out", help="PySPH output directory of dambreak_lobovsky_h300.py")
     ap.add_argument("run_dir", help="run-format folder to write (probes.csv, run.json)")
     ap.add_argument("--from-frames", action="store_true", help="recompute the probes from the saved frames")
-    ap.add_argument("--gauge-band", choices=("half", "full"), default="half",
-                    help="gauge band half-width: half = dx/2 (default), full = dx")
+    ap.add_argument("--gauge-band", choices=("half", "full"), default="full",
+                    help="gauge band half-width: full = dx (default), half = dx/2 (see README.md: at every dx "
+                         "dividing 0.3 m the gauge H1 lies exactly between two lattice columns, each dx/2 off)")
     a = ap.parse_args(argv)
     try:
         run = convert(a.pysph_out, a.run_dir, a.from_frames, a.gauge_band)

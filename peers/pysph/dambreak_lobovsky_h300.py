@@ -61,6 +61,10 @@ TANK_Y = probes.TANK_Y
 COL_X = 0.6
 VREF = math.sqrt(2.0 * G * H0)   # 2.426 m/s, the Ritter front-speed scale
 GAMMA = 7.0
+# Artificial sound speed. PySPH's dam_break_2d uses 10 sqrt(2 g h0) (24.26 m/s here); with it both variants
+# blow up at dx = 0.01 m (and 0.005 m) after the impact on the right wall. 40 m/s (16.5 sqrt(2 g h0)) keeps
+# the delta-SPH variant stable at dx = 0.01 m; see README.md.
+C0_DEFAULT = 40.0
 
 
 def _centres(length, dx):
@@ -85,8 +89,9 @@ class DamBreakLobovsky(Application):
                            help="Particle spacing dx (m), default 0.02.")
         group.add_argument("--hdx", action="store", type=float, dest="hdx", default=1.3,
                            help="h/dx ratio (default 1.3, as PySPH's dam_break_2d).")
-        group.add_argument("--c0", action="store", type=float, dest="c0", default=None,
-                           help="Artificial sound speed (m/s); default 10 sqrt(2 g h0) = 24.26.")
+        group.add_argument("--c0", action="store", type=float, dest="c0", default=C0_DEFAULT,
+                           help="Artificial sound speed (m/s); default %g (PySPH's dam_break_2d rule, "
+                                "10 sqrt(2 g h0) = 24.26, blows up at dx <= 0.01)." % C0_DEFAULT)
         group.add_argument("--wall-layers", action="store", type=int, dest="wall_layers", default=3,
                            help="Layers of solid particles outside each wall (default 3).")
         group.add_argument("--sample-dt", action="store", type=float, dest="sample_dt", default=0.002,
@@ -102,7 +107,7 @@ class DamBreakLobovsky(Application):
         self.dx = o.dx
         self.hdx = o.hdx
         self.h = self.hdx * self.dx
-        self.c0 = o.c0 if o.c0 is not None else 10.0 * VREF
+        self.c0 = o.c0
         if o.use_openmp:
             from compyle.config import get_config
             get_config().use_openmp = True
@@ -211,6 +216,26 @@ class DamBreakLobovsky(Application):
             self._write_frame(solver.t, solver.count)
             self._t_next = solver.t + self.options.sample_dt
 
+    def _check_sane(self, t):
+        """Stop the run (RuntimeError, non-zero exit) when it has blown up:
+        a non-finite or escaped fluid particle (beyond the solid layers) or a
+        density outside [0.8, 1.25] rho0. PySPH 1.0b1 otherwise segfaults in
+        its NNPS or hangs (run_peer.sh also has a wall-time limit)."""
+        f = self._fluid()
+        x, y, rho = f.x, f.y, f.rho
+        reach = self.options.wall_layers * self.dx
+        bad = None
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y)) and np.all(np.isfinite(rho))):
+            bad = "non-finite fluid state"
+        elif x.min() < -reach or x.max() > TANK_X + reach or y.min() < -reach or y.max() > TANK_Y + reach:
+            bad = "a fluid particle left the tank through the solid layers"
+        elif rho.min() < 0.8 * RHO0 or rho.max() > 1.25 * RHO0:
+            k = int(np.argmax(np.abs(rho - RHO0)))
+            bad = "density outside [0.8, 1.25] rho0 (%.1f..%.1f; worst at x = %.4f, y = %.4f m)" % (
+                rho.min(), rho.max(), x[k], y[k])
+        if bad:
+            raise RuntimeError("dam break blew up at t = %.5f s (step %d): %s" % (t, self.solver.count, bad))
+
     def post_step(self, solver):
         dt = solver.dt
         self._dt_min = min(self._dt_min, dt)
@@ -218,6 +243,7 @@ class DamBreakLobovsky(Application):
         t_new = solver.t + dt   # post-step callbacks run before PySPH advances solver.t
         frame = any(abs(t_new - ft) < 1e-9 for ft in self.frame_times + [self.tf])
         if t_new >= self._t_next - 1e-12 or frame:
+            self._check_sane(t_new)
             # a frame time is always sampled too, so frames and samples can be compared
             self._sample(t_new, solver.count + 1)
             while self._t_next <= t_new + 1e-12:

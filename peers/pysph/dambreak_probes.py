@@ -333,7 +333,7 @@ PROBE_COLUMNS = (["T_star", "L_star", "t"]
                  + ["L_star_depth"])
 
 
-def probes_table(raw, gauge_band="half"):
+def probes_table(raw, gauge_band="full"):
     """The probes.csv columns (dict of arrays) from raw samples.
 
     gauge_band "half" takes the +-dx/2 gauge band (level_*), "full" the
@@ -364,7 +364,7 @@ def probes_table(raw, gauge_band="half"):
     return cols
 
 
-def write_probes_csv(path, cols, dx, gauge_band="half", comments=()):
+def write_probes_csv(path, cols, dx, gauge_band="full", comments=()):
     """Write probes.csv: '#' comment lines (units and rules), one header row
     (PROBE_COLUMNS), numeric rows, every value printed with %.10g (enough
     digits for T* to stay strictly increasing at 2 ms sampling)."""

@@ -10,6 +10,7 @@
 #   PYSPH_RAW_DIR    if set, PySPH's own output directory (probes_raw.csv, frames, hdf5, log) is kept there
 #                    (must not exist); otherwise it is deleted
 #   PYSPH_PYTHON     interpreter (default /usr/bin/python3, Debian's, which has PySPH)
+#   PYSPH_TIMEOUT    wall-time limit of the PySPH run in s (default 3600; the run is killed and fails beyond it)
 # Exit status 0 on success; non-zero on any failure, with PySPH's stderr kept in the work folder, whose path is
 # printed. Nothing half-written: everything is written to a temporary folder next to OUT_DIR and moved into
 # place at the end.
@@ -26,6 +27,7 @@ case $VARIANT in delta) DFLAG=--delta-sph ;; nodelta) DFLAG=--no-delta-sph ;; es
 PY=${PYSPH_PYTHON:-/usr/bin/python3}
 TF=${PYSPH_TF:-1.4}
 THREADS=${PYSPH_THREADS:-1}
+TIMEOUT=${PYSPH_TIMEOUT:-3600}
 HERE=$(cd "$(dirname "$0")" && pwd)
 
 [ -e "$OUT" ] && { echo "run_peer.sh: $OUT exists" >&2; exit 2; }
@@ -44,7 +46,7 @@ export OMP_NUM_THREADS=$THREADS
 CMD="$PY $HERE/dambreak_lobovsky_h300.py --dx $DX $DFLAG --tf $TF -d $RAW -q $OMPFLAG $*"
 START=$(date +%s.%N)
 # shellcheck disable=SC2086
-if ! $PY "$HERE/dambreak_lobovsky_h300.py" --dx "$DX" $DFLAG --tf "$TF" -d "$RAW" -q $OMPFLAG "$@" \
+if ! timeout "$TIMEOUT" $PY "$HERE/dambreak_lobovsky_h300.py" --dx "$DX" $DFLAG --tf "$TF" -d "$RAW" -q $OMPFLAG "$@" \
       >"$WORK/stdout.txt" 2>"$WORK/stderr.txt"; then
   echo "run_peer.sh: PySPH run failed; see $WORK/stderr.txt" >&2
   tail -n 20 "$WORK/stderr.txt" >&2 || true
