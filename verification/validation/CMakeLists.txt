@@ -81,3 +81,22 @@ target_compile_definitions(run_format_test PRIVATE
   WCBSMPM_VALIDATE="$<TARGET_FILE:wcbsmpm-validate>"
   WCBSMPM_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../bad_inputs")
 gtest_discover_tests(run_format_test PROPERTIES LABELS "validation;reliability")
+
+# The PySPH peer's adapter (peers/pysph/): its conversion of the committed PySPH output
+# (reference_data/pysph_lobovsky2014_h300, dx = 0.02 m) to the run format, with Debian's python3 and numpy only
+# (no PySPH on the CI machine); then the converted folder through wcbsmpm-validate.
+set(peer_sample ${WCBSMPM_RUNS_DIR}/pysph_sample)
+add_test(NAME peer.pysph_conversion COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/peers/pysph/test_convert.py)
+set_tests_properties(peer.pysph_conversion PROPERTIES LABELS validation)
+add_test(NAME peer.pysph_sample_validates
+  COMMAND sh -c "rm -rf '${peer_sample}' && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/peers/pysph/convert.py' '${PROJECT_SOURCE_DIR}/reference_data/pysph_lobovsky2014_h300/pysph_out' '${peer_sample}/run' && '$<TARGET_FILE:wcbsmpm-validate>' '${peer_sample}/run' --out '${peer_sample}/validation' --quiet && grep -q '\"series\": \"pysph-wcsph' '${peer_sample}/validation/metrics.json'")
+set_tests_properties(peer.pysph_sample_validates PROPERTIES LABELS validation)
+# Live: PySPH itself at the coarsest spacing, when Debian's python3 has it (label peer; minutes on first use, when
+# PySPH compiles its kernels into ~/.pysph).
+execute_process(COMMAND /usr/bin/python3 -c "import pysph" RESULT_VARIABLE pysph_missing OUTPUT_QUIET ERROR_QUIET)
+if(pysph_missing EQUAL 0)
+  set(peer_live ${WCBSMPM_RUNS_DIR}/pysph_live)
+  add_test(NAME peer.pysph_live_d002
+    COMMAND sh -c "rm -rf '${peer_live}' && bash '${PROJECT_SOURCE_DIR}/peers/pysph/run_peer.sh' 0.02 '${peer_live}/run' && '$<TARGET_FILE:wcbsmpm-validate>' '${peer_live}/run' --out '${peer_live}/validation' --quiet")
+  set_tests_properties(peer.pysph_live_d002 PROPERTIES LABELS peer TIMEOUT 900)
+endif()
