@@ -13,6 +13,7 @@ add_library(wcbsmpm_report STATIC
   grid_study_section.cpp
   gauge_uncertainty.cpp
   impact_pressure_section.cpp
+  peer_section.cpp
   roofline_section.cpp
   report_document.cpp
   claims_summary.cpp

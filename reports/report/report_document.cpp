@@ -5,6 +5,7 @@
 #include "report/cost_claims.hpp"
 #include "report/grid_study_section.hpp"
 #include "report/impact_pressure_section.hpp"
+#include "report/peer_section.hpp"
 #include "report/roofline_section.hpp"
 #include "report/text_format.hpp"
 #include "validation/tolerances.hpp"
@@ -468,6 +469,8 @@ json build_document(const ReportInputs& in, const ConvergenceResults& convergenc
   d["impact_pressure"] = impact_pressure_section(in);
   d["findings"] = findings(d);
   d["roofline"] = roofline_section(in);
+  // Other solvers' runs (metrics.json peer_runs), null without them.
+  d["peers"] = peer_section(in);
   // The output folder first: it may lie inside the repository.
   std::vector<std::string> prefixes = {fs::absolute(in.out).lexically_normal().string() + "/"};
   if (!ctx.source_dir.empty()) prefixes.push_back(fs::absolute(ctx.source_dir).lexically_normal().string() + "/");

@@ -10,6 +10,7 @@
 #include "report/claims_summary.hpp"
 #include "report/grid_study_section.hpp"
 #include "report/impact_pressure_section.hpp"
+#include "report/peer_section.hpp"
 #include "report/text_format.hpp"
 
 namespace wcbsmpm::report {
@@ -70,8 +71,11 @@ std::string report_markdown(const json& d) {
   s += "\n## Findings\n\n";
   for (const auto& f : d["findings"]) s += "* " + md_text(f.get<std::string>()) + "\n";
   if (d["findings"].empty()) s += "* Every claim holds at both grids.\n";
-  s += "\nAppendices: A. checks of the claims · B. grid study · C. runs against the experiment · D. impact pressure "
-       "· E. sensitivity · F. convergence · G. cost and roofline · H. set-up · I. manifests and reproduction.\n";
+  const bool peers = d.contains("peers") && !d["peers"].is_null();
+  s += fmt::format("\nAppendices: A. checks of the claims · B. grid study · C. runs against the experiment · D. impact "
+                   "pressure · E. sensitivity · F. convergence · G. cost and roofline · H. set-up · I. manifests and "
+                   "reproduction{}.\n",
+                   peers ? " · J. another solver judged the same way" : "");
 
   s += fmt::format("\n{} Checks of the claims, per run and grid\n", first_appendix_heading);
   s += claim_checks_markdown(d);
@@ -83,6 +87,7 @@ std::string report_markdown(const json& d) {
   s += cost_appendix(d, "## Appendix G. Cost against the paper's Table 1");
   s += setup_appendix(d, "## Appendix H. Set-up, modelling choices and measurement rules");
   s += manifests_appendix(d, "## Appendix I. Run manifests, reproduction and dependency versions");
+  s += peer_markdown(d);
   return s;
 }
 

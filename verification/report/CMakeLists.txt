@@ -61,3 +61,8 @@ wcbsmpm_gtest(roofline_section_test report roofline_section_test.cpp)
 target_link_libraries(roofline_section_test PRIVATE wcbsmpm_report wcbsmpm_solver nlohmann_json::nlohmann_json)
 target_include_directories(roofline_section_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 gtest_discover_tests(roofline_section_test PROPERTIES LABELS report)
+
+# The section on other solvers' runs (docs/run_format.md) on hand-made validation outputs (no fixture).
+wcbsmpm_gtest(peer_section_test report peer_section_test.cpp)
+target_link_libraries(peer_section_test PRIVATE wcbsmpm_report nlohmann_json::nlohmann_json)
+gtest_discover_tests(peer_section_test PROPERTIES LABELS report)
