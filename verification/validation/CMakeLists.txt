@@ -80,7 +80,7 @@ target_link_libraries(run_format_test PRIVATE wcbsmpm_validation)
 target_compile_definitions(run_format_test PRIVATE
   WCBSMPM_VALIDATE="$<TARGET_FILE:wcbsmpm-validate>"
   WCBSMPM_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../bad_inputs")
-gtest_discover_tests(run_format_test PROPERTIES LABELS "validation;reliability")
+gtest_discover_tests(run_format_test PROPERTIES LABELS validation)
 
 # The PySPH peer's adapter (peers/pysph/): its conversion of the committed PySPH output
 # (reference_data/pysph_lobovsky2014_h300, dx = 0.02 m) to the run format, with Debian's python3 and numpy only
