@@ -363,7 +363,10 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import pysph' 2>/dev/null; th
     # The coarsest run of each variant first, alone (the kernels' first compile), then the rest $jobs at a time.
     for variant in nodelta delta; do
       first=$(grep -m1 " $variant\$" "$peer_list" || true)
-      [ -n "$first" ] && peer_one $first && grep -vxF "$first" "$peer_list" > "$peer_list.rest" && mv "$peer_list.rest" "$peer_list"
+      [ -n "$first" ] || continue
+      peer_one $first
+      grep -vxF "$first" "$peer_list" > "$peer_list.rest" || true  # grep's status 1: no line left
+      mv "$peer_list.rest" "$peer_list"
     done
     export -f peer_one log; export peer_hash
     [ -s "$peer_list" ] && xargs -P "$jobs" -L 1 bash -c 'peer_one "$@"' _ < "$peer_list"
