@@ -14,7 +14,9 @@ x = (i + 1/2) dx, y = (j + 1/2) dx (so the column is exactly
 faces at (k + 1/2) dx. Along the floor/ceiling (resp. the side walls) the
 boundary spacing is 1.61/round(1.61/dx) (resp. 0.6/round(0.6/dx)), which
 equals dx whenever dx divides the length. Fluid density is initialised
-hydrostatically (Tait), m = rho dx^2; the solid particles start at rho0.
+hydrostatically (Tait), m = rho sx sy (sx, sy the lattice spacings,
+0.6/round(0.6/dx) and 0.3/round(0.3/dx), = dx when dx divides both); the
+solid particles start at rho0 with m = rho0 dx^2.
 
 During the run the probes of dambreak_probes.py are sampled every
 --sample-dt (2 ms) of simulated time in a post-step callback (the first
@@ -154,7 +156,11 @@ class DamBreakLobovsky(Application):
         xf, yf = xf.ravel(), yf.ravel()
         b = RHO0 * self.c0 ** 2 / GAMMA
         rhof = RHO0 * (1.0 + RHO0 * G * (H0 - yf) / b) ** (1.0 / GAMMA)
-        fluid = get_particle_array(name="fluid", x=xf, y=yf, h=self.h, m=rhof * dx * dx, rho=rhof)
+        # The lattice spacing is 0.6/round(0.6/dx) along x and 0.3/round(0.3/dx) along y (= dx when dx
+        # divides both, as 0.02, 0.01, 0.005 do; 0.01395 x 0.01429 m for dx = 0.014); the mass uses it.
+        self.spacing = (COL_X / max(1, int(round(COL_X / dx))), H0 / max(1, int(round(H0 / dx))))
+        fluid = get_particle_array(name="fluid", x=xf, y=yf, h=self.h,
+                                   m=rhof * self.spacing[0] * self.spacing[1], rho=rhof)
         # Solid: nl layers outside each face, corners filled.
         out_lo = -(np.arange(nl)[::-1] + 0.5) * dx
         xs = np.concatenate([out_lo, _centres(TANK_X, dx), TANK_X + (np.arange(nl) + 0.5) * dx])
@@ -272,6 +278,7 @@ class DamBreakLobovsky(Application):
             "python": platform.python_version(),
             "argv": sys.argv,
             "dx": self.dx, "h": self.h, "hdx": self.hdx,
+            "fluid_lattice_spacing_m": list(self.spacing),
             "n_fluid": int(self.n_fluid), "n_boundary": int(self.n_boundary),
             "wall_layers": o.wall_layers,
             "n_steps": int(self.solver.count),
@@ -300,7 +307,8 @@ class DamBreakLobovsky(Application):
                         "on the frame times" % (o.cfl, self.dt0)),
             "cfl": o.cfl,
             "adaptive_timestep": True, "n_damp": 50, "dt0": self.dt0,
-            "initial_density": "hydrostatic (Tait), m = rho dx^2; solid particles rho0, m = rho0 dx^2",
+            "initial_density": ("hydrostatic (Tait), m = rho sx sy with the fluid lattice spacings sx, sy; "
+                                "solid particles rho0, m = rho0 dx^2"),
             "release": "instantaneous",
         }
         with open(os.path.join(self.output_dir, "pysph_run_meta.json"), "w") as f:
