@@ -331,18 +331,21 @@ else
 fi
 
 # The peer solver (docs/run_format.md): PySPH's WCSPH, δ-SPH off and on, instantaneous release, in the run format
-# (peers/pysph/run_peer.sh). Full: four particle spacings for a grid study of each series; quick: the coarsest only.
+# (peers/pysph/run_peer.sh). Full: δ-SPH on at dx = 0.02, 0.014, 0.01 m (a grid study), δ-SPH off at 0.02 and
+# 0.014 m: without density diffusion the scheme blows up at 0.01 m, and with it PySPH crashes at 0.005 m
+# (peers/pysph/README.md); quick: 0.02 m only.
 # A run is reused while its adapter scripts and spacing are unchanged. PySPH compiles each scheme's kernels into
 # ~/.pysph on first use: the coarsest run of each variant goes first, alone, so that two runs never compile the same.
 peer_dirs=()
 if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import pysph' 2>/dev/null; then
-  if [ $quick = 1 ]; then peer_dx="0.02"; else peer_dx="0.02 0.014 0.01 0.007"; fi
+  if [ $quick = 1 ]; then dx_nodelta="0.02" dx_delta="0.02"; else dx_nodelta="0.02 0.014" dx_delta="0.02 0.014 0.01"; fi
   peer_hash=$(cat peers/pysph/*.py peers/pysph/run_peer.sh | sha256sum | cut -c1-32)
   mkdir -p "$out/peers"
   peer_list="$out/peers/todo.txt"
   : > "$peer_list"
   for variant in nodelta delta; do
     series=pysph-wcsph; [ $variant = delta ] && series=pysph-wcsph-delta
+    peer_dx=$dx_nodelta; [ $variant = delta ] && peer_dx=$dx_delta
     for dx in $peer_dx; do
       d="$out/peers/${series}_d$dx"
       peer_dirs+=("$d")
@@ -355,7 +358,7 @@ if [ -x /usr/bin/python3 ] && /usr/bin/python3 -c 'import pysph' 2>/dev/null; th
     done
   done
   if [ -s "$peer_list" ]; then
-    log "peer solver: PySPH at dx = $peer_dx m, δ-SPH off and on ($(wc -l < "$peer_list") runs)"
+    log "peer solver: PySPH, δ-SPH off at dx = $dx_nodelta m, on at $dx_delta m ($(wc -l < "$peer_list") runs)"
     peer_one() {  # DX DIR VARIANT
       if bash peers/pysph/run_peer.sh "$1" "$2" "$3" > "$2.log" 2>&1; then echo "$peer_hash" > "$2.stamp"
       else log "FAILED peer run $(basename "$2") (see $2.log)"; fi
@@ -432,12 +435,20 @@ unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/front_uncerta
 gauge_unc_cell=$(awk -F, 'NR == 2 { print $2; exit }' "$out/figures/data/gauge_uncertainty.csv")
 for cell in $cells; do
   r="$out/runs/dambreak_q1_d$cell $out/runs/dambreak_q2_d$cell $out/runs/dambreak_q3_d$cell"
+  # The peer solver's runs at this Δ (folders <series>_d<Δ> of this script), dashed beside the orders.
+  peer_vars="" peer_here="" peer_names=""
+  for d in "${peer_dirs[@]}"; do
+    name=$(basename "$d")
+    [ "${name%_d"$cell"}" != "$name" ] || continue
+    peer_here+="$d "; peer_names+="${name%_d"$cell"} "
+  done
+  [ -n "$peer_here" ] && peer_vars="; peers='${peer_here% }'; peer_names='${peer_names% }'"
   unc="" gauge_unc=""
   [ "$cell" = "$unc_cell" ] && unc="; unc='$out/figures/data/front_uncertainty.csv'"
   [ "$cell" = "$gauge_unc_cell" ] && gauge_unc="; unc='$out/figures/data/gauge_uncertainty.csv'"
-  fig "fig4_front_d$cell" fig4_front.gp "runs='$r'; orders='1 2 3'$unc"
+  fig "fig4_front_d$cell" fig4_front.gp "runs='$r'; orders='1 2 3'$unc$peer_vars"
   fig "fig5_gauges_d$cell" fig5_gauges.gp \
-    "runs='$r'; orders='1 2 3'; expband='$out/figures/data/gauge_experiment_band.csv'$gauge_unc"
+    "runs='$r'; orders='1 2 3'; expband='$out/figures/data/gauge_experiment_band.csv'$gauge_unc$peer_vars"
   files=""
   for q in 1 2 3; do for t in 0.32 0.41 0.46; do files+="$(snapshot "$out/runs/dambreak_q${q}_d$cell" $t) "; done; done
   fig "fig6_snapshots_d$cell" fig6_snapshots.gp "files='$files'; orders='1 2 3'; times='0.32 0.41 0.46'; cell='$cell'"
@@ -466,7 +477,12 @@ if [ -f "$pressure_list" ] && [ "$(wc -l < "$pressure_list")" -gt 1 ]; then
   pcell=$(awk -F, 'NR == 2 { print $2; exit }' "$pressure_list")
   pfiles=$(awk -F, -v o="$out" 'NR > 1 { printf "%s%s/%s", (NR > 2 ? " " : ""), o, $3 }' "$pressure_list")
   porders=$(awk -F, 'NR > 1 { printf "%s%s", (NR > 2 ? " " : ""), $1 }' "$pressure_list")
-  fig "fig_pressure_s2_d$pcell" fig_pressure_s2.gp "files='$pfiles'; orders='$porders'; cell='$pcell'"
+  peer_list="$out/figures/data/pressure_s2_peer_files.csv" ppeers=""
+  if [ -f "$peer_list" ] && [ "$(wc -l < "$peer_list")" -gt 1 ]; then
+    ppeers="; peer_files='$(awk -F, -v o="$out" 'NR > 1 { printf "%s%s/%s", (NR > 2 ? " " : ""), o, $3 }' "$peer_list")'"
+    ppeers+="; peer_names='$(awk -F, 'NR > 1 { printf "%s%s", (NR > 2 ? " " : ""), $1 }' "$peer_list")'"
+  fi
+  fig "fig_pressure_s2_d$pcell" fig_pressure_s2.gp "files='$pfiles'; orders='$porders'; cell='$pcell'$ppeers"
 else
   log "no impact pressure (validation/impact_pressure.json or the runs' pressure.csv): no fig_pressure_s2"
 fi

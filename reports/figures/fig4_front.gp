@@ -4,8 +4,13 @@
 # study's ±U of the finest grid, bars at T* = 1, 1.5, 2 and on the arrival at the wall (give it only for that Δ).
 # Optional ref_u: the experiment's digitisation uncertainty in L*, drawn as a band about its points (default 0.01,
 # validation/tolerances.hpp front_rms; wcbsmpm-report's caption states the same number).
+# Optional peers='DIR1 DIR2' and peer_names='NAME1 NAME2' (one word each): other solvers' run-format folders at this Δ
+# (docs/run_format.md), drawn dashed in grey tones; they release the column at once (no gate).
 load dir.'/style.gp'
 if (!exists("ref_u")) ref_u = 0.01
+peer_plot = ''
+if (exists("peers")) peer_plot = ", for [i=1:words(peers)] word(peers, i).'/probes.csv' using 'T_star':'L_star' " . \
+  "with lines lt (5 + i) title word(peer_names, i).' (no gate)'"
 bars = ''
 if (exists("unc")) bars = ", for [i=1:words(orders)] unc using 'T_star':(column('order') == word(orders, i) + 0 ? " . \
   "column('L_star') : NaN):'dT':'dL' with xyerrorbars lt word(orders, i) + 0 lw 1.5 pt 7 ps 0.7 " . \
@@ -24,6 +29,6 @@ do for [fmt in "png svg"] {
          fc rgb '#bbbbbb' fs solid 0.6 noborder title sprintf('experiment ± %g (digitisation)', ref_u), \
        for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"L_star" with lines lt word(orders, i) + 0 \
          title 'q = '.word(orders, i), \
-       ref.'/surge_front.csv' using "T_star":"L_star" with points @exp1 title 'experiment (Lobovský et al. 2014)' @bars
+       ref.'/surge_front.csv' using "T_star":"L_star" with points @exp1 title 'experiment (Lobovský et al. 2014)' @bars @peer_plot
   unset output
 }

@@ -5,8 +5,13 @@
 # it only for that Δ): U changes from sample to sample, so a band at every sample is a field of stripes.
 # Optional expband='gauge_experiment_band.csv' (gauge,T_star,H_min,H_max): the range of ETSIN 01 and 02, a grey band.
 # The y-axis is autoscaled on the curves (a spray reading can reach H* ≈ 2); bars and bands do not widen it.
+# Optional peers='DIR1 DIR2' and peer_names='NAME1 NAME2' (one word each): other solvers' run-format folders at this Δ
+# (docs/run_format.md), drawn dashed in grey tones; they release the column at once (no gate).
 load dir.'/style.gp'
 if (!exists("stride")) stride = 20
+peer_plot = ''
+if (exists("peers")) peer_plot = "for [i=1:words(peers)] word(peers, i).'/probes.csv' using 'T_star':'H_'.gauge " . \
+  "with lines lt (5 + i) title word(peer_names, i).' (no gate)', "
 bands = ''
 # Each order's bars start a third of a stride after the previous order's, so that they do not overlap; solid and thin
 # whatever the order's dash type.
@@ -36,11 +41,11 @@ do for [fmt in "png svg"] {
     exp01 = ref.'/water_level_'.gauge.'_etsin01.csv'
     exp02 = ref.'/water_level_'.gauge.'_etsin02.csv'
     if (g == 1) {
-      plot @bands for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+      plot @bands @peer_plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
              title 'q = '.word(orders, i), \
            exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01'
     } else {
-      plot @scatter @bands for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
+      plot @scatter @bands @peer_plot for [i=1:words(runs)] word(runs, i).'/probes.csv' using "T_star":"H_".gauge with lines lt word(orders, i) + 0 \
              title 'q = '.word(orders, i), \
            exp01 using "T_star":"H_star" every 3 with points @exp1 title 'ETSIN 01', \
            exp02 using "T_star":"H_star" every 3 with points @exp2 title 'ETSIN 02'

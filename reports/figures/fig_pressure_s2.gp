@@ -5,8 +5,14 @@
 # window_samples). (a) the whole range, with the first-impact peaks; (b) the same with P* cut to the band's range.
 # The SVG takes every 5th sample of the band and of the simulated series (the filtered series is smooth over its window
 # of ≥ 100 samples at 20 kHz; all of them make an SVG of several MB); the PNG takes every sample.
+# Optional peer_files='F1 F2' and peer_names='NAME1 NAME2' (one word each): other solvers' S2 at this Δ, filtered alike
+# (figures/data/pressure_s2_peer_<name>_d<Δ>.csv), drawn dashed in grey tones.
 load dir.'/style.gp'
 band = ref.'/pressure_S2_percentiles.csv'
+peer_plot = ''
+if (exists("peer_files")) peer_plot = ", for [i=1:words(peer_files)] word(peer_files, i) every stride using 'T_star':" . \
+  "'P_star_filtered' with lines lt (5 + i) " . \
+  "title word(peer_names, i).', filtered (no gate)'"
 do for [fmt in "png svg"] {
   eval terminal(fmt, 1100, 820)
   stride = (fmt eq "svg") ? 5 : 1
@@ -28,7 +34,7 @@ do for [fmt in "png svg"] {
            title 'experiment 2.5-97.5 %', \
          band every stride using "T_star":"P_star_median" with lines lc rgb '#000000' lw 1.5 dt 1 title 'experiment median', \
          for [i=1:words(files)] word(files, i) every stride using "T_star":"P_star_filtered" with lines lt word(orders, i) + 0 lw 1.4 \
-           title 'q = '.word(orders, i).', filtered'
+           title 'q = '.word(orders, i).', filtered' @peer_plot
   }
   unset multiplot
   unset output

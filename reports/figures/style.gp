@@ -12,6 +12,9 @@ set linetype 2 lc rgb '#c0392b' lw 2.0 dt 1
 set linetype 3 lc rgb '#27ae60' lw 2.0 dt 4
 set linetype 4 lc rgb '#8e44ad' lw 2.0 dt 5
 set linetype 5 lc rgb '#d35400' lw 2.0 dt 3
+set linetype 6 lc rgb '#555555' lw 1.6 dt 2  # another solver (peers), first series
+set linetype 7 lc rgb '#999999' lw 1.6 dt 3  # another solver, second series
+set linetype 8 lc rgb '#333333' lw 1.6 dt 4  # another solver, third series
 # experiment: black / grey points
 exp1 = "pt 6 ps 0.55 lc rgb '#000000'"
 exp2 = "pt 4 ps 0.45 lc rgb '#888888'"

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -209,6 +210,32 @@ std::vector<std::pair<std::string, std::string>> impact_pressure_figure_data(con
     }
   }
   files.emplace_back("figures/data/pressure_s2_files.csv", list);
+  // The other solvers' runs at the figure's Δ (metrics.json peer_runs): the same filtered S2 from their probes.csv
+  // P_S2, in pressure_s2_<label>.csv, listed in pressure_s2_peer_files.csv (name,cell_m,file). The label is
+  // reduced to [A-Za-z0-9._-]: it comes from run.json and becomes a file name and a gnuplot word.
+  std::string peers = "name,cell_m,file\n";
+  if (section.value("status", "") == "measured" && section["figure"].is_object()) {
+    const double cell = section["figure"]["cell_m"];
+    for (const auto& p : in.validation_metrics.value("peer_runs", json::array())) {
+      if (!p.contains("folder") || !validation::same_cell(p["settings"]["cell_m"].get<double>(), cell)) continue;
+      const validation::RunData run = validation::load_run(p["folder"].get<std::string>());
+      const validation::PressureRecord record = validation::pressure_record(run);
+      const validation::SensorSeries sr = validation::filtered_sensor_series(
+          record, "S2", run.settings.cell_m, run.settings.h0_m, run.settings.gravity_m_per_s2, run.settings.rho0_kg_per_m3);
+      if (sr.t_star.empty()) continue;
+      std::string name = run.settings.series;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '_';
+      std::string csv = "T_star,P_star_raw,P_star_filtered,window_samples\n";
+      for (std::size_t i = 0; i < sr.t_star.size(); ++i)
+        csv += fmt::format("{:.17g},{:.17g},{:.17g},{}\n", sr.t_star[i], sr.p_star_raw[i], sr.p_star_filtered[i],
+                           sr.window_samples);
+      const std::string file = fmt::format("figures/data/pressure_s2_peer_{}_d{:g}.csv", name, cell);
+      files.emplace_back(file, std::move(csv));
+      peers += fmt::format("{},{:g},{}\n", name, cell, file);
+    }
+  }
+  files.emplace_back("figures/data/pressure_s2_peer_files.csv", peers);
   return files;
 }
 

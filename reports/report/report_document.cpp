@@ -228,6 +228,20 @@ std::string relative_command(std::string command, const fs::path& out, const fs:
   return command;
 }
 
+/// The caption's sentence on the other solvers' curves of a figure at Δ = cell (generate_report.sh draws the peer runs
+/// at that resolution dashed in grey), "" when none ran there.
+std::string peer_curves_note(const ReportInputs& in, const std::string& cell) {
+  if (cell.empty()) return "";
+  std::string names;
+  for (const auto& p : in.validation_metrics.value("peer_runs", json::array()))
+    if (p.contains("settings") && same_cell(p["settings"]["cell_m"].get<double>(), std::stod(cell)))
+      names += (names.empty() ? "" : ", ") + p.value("series", std::string()) + " (" + p.value("solver", std::string()) + ")";
+  if (names.empty()) return "";
+  return " Dashed grey: another solver at the same resolution, " + names +
+         ", released at once (no gate), so it compares most directly with WC-BSMPM's instantaneous-release run "
+         "(Appendix J).";
+}
+
 json figure_entry(const ReportInputs& in, const std::string& stem, const fs::path& source_dir) {
   std::smatch m;
   std::string title = stem, caption;
@@ -294,6 +308,12 @@ json figure_entry(const ReportInputs& in, const std::string& stem, const fs::pat
     title = "Sensitivity — front and gauge errors of the modelling variants";
     caption = "Front L* RMS (T* ∈ [0, 2.42]) and gauge score (mean pre-reflection H* RMS) of the paper set-up and of "
               "each variant (one change at a time); dashed lines: the tolerances of the paper set-up.";
+  }
+  if (stem.rfind("fig4_front_d", 0) == 0 || stem.rfind("fig5_gauges_d", 0) == 0 ||
+      stem.rfind("fig_pressure_s2_d", 0) == 0) {
+    const std::string pcell =
+        stem.rfind("fig_pressure_s2_d", 0) == 0 ? stem.substr(std::string("fig_pressure_s2_d").size()) : cell;
+    caption += peer_curves_note(in, pcell);
   }
   json e = {{"stem", stem}, {"title", title}, {"caption", caption}};
   for (const char* ext : {"png", "svg"}) {
