@@ -303,12 +303,12 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
   Claim c{
       "C2",
       "Water levels H*1…H*4 agree with the experiment (h1 falls, h2–h4 rise).",
-      fmt::format("For q = 1, 2, 3 at each Δ, at H1–H4: the RMS of H* against the ETSIN series (mean over 01 and 02; "
+      fmt::format("For {} at each Δ, at H1–H4: the RMS of H* against the ETSIN series (mean over 01 and 02; "
                   "H1: 01) on the pre-reflection windows (H1–H3 T* ∈ [0, 6], H4 [0, 5.5]) is ≤ {:.2f} beyond k u, "
-                  "H* read as the volume depth (a layer's surface; a sheet falling from the closed ceiling counts "
-                  "its volume, not its height); H1 ends the window lower than it starts, H2–H4 rise. The paper's "
-                  "rule (the largest particle y) is reported beside it, not counted.",
-                  tolerance::gauge_rms_pre_reflection),
+                  "H* read as the volume depth where the run gives it (a layer's surface; a sheet falling from the "
+                  "closed ceiling counts its volume, not its height); H1 ends the window lower than it starts, H2–H4 "
+                  "rise. The paper's rule (the largest particle y) is reported beside it, not counted.",
+                  l.states_orders ? "q = 1, 2, 3" : "each series", tolerance::gauge_rms_pre_reflection),
       Verdict::inconclusive,
       "",
       std::nullopt,

@@ -287,6 +287,7 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
 }
 
 double representative_cell_size(const RunSettings& s) {
+  if (!s.native) return s.cell_m;  // another solver's: its stated resolution_m is what refines
   const double hx = s.spacing_x_m > 0.0 ? s.spacing_x_m : s.cell_m;
   const double ny = std::max(1.0, std::round(s.tank_height_m / s.cell_m));
   return std::sqrt(hx * s.tank_height_m / ny);

@@ -154,6 +154,7 @@ DambreakGridStudy grid_study(const std::vector<RunQuantities>& runs, const std::
 /// hx = grid.spacing_m[0] of the manifest (RunSettings::spacing_x_m, Δ if 0) and hy = Ly/N,
 /// N = max(1, round(Ly/Δ)), the solver's rule for the number of cells (case_config). For the paper's
 /// tank hx = 0.04025, 0.019877, 0.01 m at Δ = 0.04, 0.02, 0.01 m and hy = Δ.
+/// Another solver's run (RunSettings::native false): its resolution_m.
 double representative_cell_size(const RunSettings& settings);
 
 /// The study on run folders: runs in their refinement series (RunSettings::in_series: any solver's run, a
