@@ -100,3 +100,9 @@ if(pysph_missing EQUAL 0)
     COMMAND sh -c "rm -rf '${peer_live}' && bash '${PROJECT_SOURCE_DIR}/peers/pysph/run_peer.sh' 0.02 '${peer_live}/run' && '$<TARGET_FILE:wcbsmpm-validate>' '${peer_live}/run' --out '${peer_live}/validation' --quiet")
   set_tests_properties(peer.pysph_live_d002 PROPERTIES LABELS peer TIMEOUT 900)
 endif()
+
+# docs/run_format.md's 20-line writer, executed as written, and its folders through wcbsmpm-validate --grid-study.
+add_test(NAME docs.run_format_example
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_format_example.py ${PROJECT_SOURCE_DIR}/docs/run_format.md
+          $<TARGET_FILE:wcbsmpm-validate> ${WCBSMPM_RUNS_DIR}/run_format_example)
+set_tests_properties(docs.run_format_example PROPERTIES LABELS validation)
