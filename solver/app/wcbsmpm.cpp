@@ -65,7 +65,9 @@ int main(int argc, char** argv) {
                                      "L_star_depth, mass, kinetic_energy, max_speed, rho_min, rho_max, front_x, dt, P_<sensor>;\n"
                                      "its '#' lines give units and measurement rules), pressure.csv with pressure sensors,\n"
                                      "snapshots/*.vtu with particles.pvd (velocity, speed,\n"
-                                     "pressure, density per particle) and manifest.json (build, resolved case, grid, timing).\n"
+                                     "pressure, density per particle) and manifest.json (build, resolved case, grid, timing);\n"
+                                     "a completed dam break in the Lobovsky tank also gets run.json, the run format\n"
+                                     "dambreak-run/1 that wcbsmpm-validate reads for any solver (docs/run_format.md).\n"
                                      "While running, probes.csv is probes.csv.part; a failed run leaves probes.partial.csv.\n"
                                      "Example: wcbsmpm run verification/cases/dambreak_lobovsky_h300.toml --out out \\\n"
                                      "           --set basis.order=3 --set domain.cell=0.01");
