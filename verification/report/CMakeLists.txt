@@ -66,3 +66,8 @@ gtest_discover_tests(roofline_section_test PROPERTIES LABELS report)
 wcbsmpm_gtest(peer_section_test report peer_section_test.cpp)
 target_link_libraries(peer_section_test PRIVATE wcbsmpm_report nlohmann_json::nlohmann_json)
 gtest_discover_tests(peer_section_test PROPERTIES LABELS report)
+
+# The peer solver's S2 series for the pressure figure: filtered as the suite's, its file name made safe.
+wcbsmpm_gtest(peer_figure_data_test report peer_figure_data_test.cpp)
+target_link_libraries(peer_figure_data_test PRIVATE wcbsmpm_report nlohmann_json::nlohmann_json)
+gtest_discover_tests(peer_figure_data_test PROPERTIES LABELS report)
