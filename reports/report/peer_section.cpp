@@ -1,6 +1,8 @@
 // Implementation of peer_section.hpp.
 #include "report/peer_section.hpp"
 
+#include "validation/verdict.hpp"
+
 #include "report/claims_summary.hpp"
 #include "report/text_format.hpp"
 
@@ -174,6 +176,37 @@ double band_distance(const json& value, const json& band) {
   return v < lo ? lo - v : v > hi ? v - hi : v >= lo ? 0.0 : NAN;
 }
 
+/// u_num of the front L* RMS of a row's run at its Δ from grid_study.json: WC-BSMPM's order 2 ("orders") for its
+/// paper-set-up rows, the series' entry ("peer_series") for a peer; null where the study has none (a sensitivity
+/// run, a series with fewer than three resolutions, no reliable estimate).
+json front_rms_u_num(const json& grid_study, const json& row) {
+  if (!grid_study.is_object() || !row["cell_m"].is_number()) return nullptr;
+  const bool native = row["native"].get<bool>();
+  if (native && row["group"] != "wcbsmpm-q2") return nullptr;
+  for (const auto& o : grid_study.value(native ? "orders" : "peer_series", json::array())) {
+    if (native ? o.value("order", 0) != 2 : str(o, "series") != row["series"].get<std::string>()) continue;
+    const json q = o.value("quantities", json::object()).value("front_rms_L_star", json());
+    if (!q.is_object() || !q["cell_m"].is_array() || !q["u_num"].is_array()) return nullptr;
+    for (std::size_t i = 0; i < q["cell_m"].size() && i < q["u_num"].size(); ++i)
+      if (same_cell(q["cell_m"][i].get<double>(), row["cell_m"].get<double>()) && q["u_num"][i].is_number())
+        return q["u_num"][i];
+  }
+  return nullptr;
+}
+
+/// The ordering of two front RMS values as a verdict (validation/verdict.hpp less_than, k = 2): "lower beyond k u",
+/// "higher beyond k u" or "cannot tell", with u; "no u_num" where either value has none.
+std::string front_rms_ordering(const json& w, const json& p) {
+  const double a = number_or_nan(w["front_rms"]), b = number_or_nan(p["front_rms"]);
+  const double ua = number_or_nan(w["front_rms_u_num"]), ub = number_or_nan(p["front_rms_u_num"]);
+  if (!std::isfinite(ua) || !std::isfinite(ub)) return "no u_num for both, not judged";
+  const validation::Comparison c = validation::less_than(a, ua, b, ub);
+  const char* word = c.verdict == validation::Verdict::pass   ? "lower beyond k u"
+                     : c.verdict == validation::Verdict::fail ? "higher beyond k u"
+                                                              : "cannot tell";
+  return fmt::format("u = {:.3g}, k = {:g}: {}", c.u, c.k, word);
+}
+
 /// "lower front L* RMS (0.054 against 0.213)": WC-BSMPM's value a against the peer's b, lower being better; the
 /// word from the numbers (equal, or not comparable where one is missing).
 std::string compared(double a, double b, const char* better, const char* worse, const std::string& what,
@@ -196,7 +229,7 @@ std::string comparison_text(const json& section, const json& wcbsmpm_claims) {
       const auto v = [](const json& x) { return number_or_nan(x); };
       std::vector<std::string> parts = {
           compared(v(w["front_rms"]), v(p["front_rms"]), "lower", "higher", "front L\\* RMS",
-                   num(w["front_rms"], "{:.3f}"), num(p["front_rms"], "{:.3f}")),
+                   num(w["front_rms"], "{:.3f}"), num(p["front_rms"], "{:.3f}") + "; " + front_rms_ordering(w, p)),
           compared(std::abs(v(w["arrival_error"])), std::abs(v(p["arrival_error"])), "smaller", "larger",
                    "arrival error", num(w["arrival_error"], "{:+.3f}"), num(p["arrival_error"], "{:+.3f}") + " T\\*"),
           compared(v(w["gauge_rms_mean"]), v(p["gauge_rms_mean"]), "lower", "higher", "gauge H\\* RMS",
@@ -225,7 +258,8 @@ std::string comparison_text(const json& section, const json& wcbsmpm_claims) {
   for (const auto& s : sentences) text += (text.empty() ? "" : " ") + s;
   if (sentences.empty())
     text = "WC-BSMPM q = 2 and the other solvers share no resolution in these runs, so no like-for-like comparison.";
-  text += " These are the measured differences, not judged against their uncertainties; the claims' verdicts (above) are:";
+  text += " Apart from the front RMS, whose ordering is judged against the two values' u_num, these are the measured "
+          "differences, not judged against their uncertainties; the claims' verdicts (above) are:";
   // The verdicts, solver by solver: where one cannot be told, neither can the comparison.
   auto verdict_of = [](const json& claims, const std::string& id, const char* key) -> std::string {
     for (const auto& c : claims)
@@ -336,6 +370,7 @@ json peer_section(const json& metrics, const json& claims, const json& grid_stud
     if (std::find(series.begin(), series.end(), std::pair{s, solver}) == series.end()) series.emplace_back(s, solver);
     rows.push_back(run_row(*r, impact_pressure, "peer:" + s, solver + " (" + s + ")"));
   }
+  for (auto& row : rows) row["front_rms_u_num"] = front_rms_u_num(grid_study, row);
   json sec = {{"solvers", solvers}, {"rows", rows}, {"threshold_front_rms", equal_front_rms}};
   // The peers' claims C1 and C2, with the two grid verdicts as the WC-BSMPM claims table shows them.
   json peer_claims = json::array();

@@ -88,7 +88,7 @@ TEST(PeerSection, AppearsWithARowPerPeerRunAndItsClaimsOnlyWithPeerRuns) {
   EXPECT_NE(md.find("**FAIL**"), std::string::npos) << md;
   // At the shared Δ = 0.02 m the paragraph compares the numbers; an INCONCLUSIVE verdict says "cannot tell".
   EXPECT_NE(md.find("At Δ = 0.02 m WC-BSMPM q = 2 against OtherSPH 2.1 (other-wcsph): lower front L\\* RMS (0.050 "
-                    "against 0.070), equal arrival error"),
+                    "against 0.070; no u_num for both, not judged), equal arrival error"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("C1 at the paper's resolution (Δ = 0.02 m): WC-BSMPM PASS, OtherSPH 2.1 PASS."), std::string::npos)
@@ -167,6 +167,28 @@ TEST(PeerSection, SolverAndSeriesNamesAreEscapedAndInertInThePage) {
   EXPECT_EQ(html.find("<script>alert"), std::string::npos) << html;
   EXPECT_EQ(html.find("href=\"javascript:"), std::string::npos) << html;
   EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos) << html;
+}
+
+TEST(PeerSection, TheFrontRmsOrderingIsJudgedAgainstBothValuesUncertainty) {
+  // WC-BSMPM 0.050 against the peer's 0.070 at Δ = 0.02 m. With u_num 0.004 and 0.003, u = 0.005: the margin 0.020
+  // is beyond k u = 0.010 (lower beyond k u); with 0.04 and 0.03, u = 0.05: within k u = 0.10 (cannot tell).
+  const json metrics = {{"runs", {run("q2_d0.02", "wcbsmpm", "wcbsmpm-q2", 0.02, 0.05, true, 2, true, 2.0)}},
+                        {"peer_runs", {run("other_d0.02", "OtherSPH 2.1", "other-wcsph", 0.02, 0.07, false)}}};
+  auto study = [](double u_own, double u_peer) {
+    auto quantity = [](double u) { return json{{"front_rms_L_star", {{"cell_m", {0.02}}, {"u_num", {u}}}}}; };
+    return json{{"orders", {{{"order", 2}, {"quantities", quantity(u_own)}}}},
+                {"peer_series", {{{"series", "other-wcsph"}, {"solver", "OtherSPH 2.1"}, {"quantities", quantity(u_peer)}}}}};
+  };
+  const std::string resolved =
+      r::peer_markdown({{"peers", r::peer_section(metrics, peer_claims("OtherSPH 2.1"), study(0.004, 0.003), nullptr)}});
+  EXPECT_NE(resolved.find("lower front L\\* RMS (0.050 against 0.070; u = 0.005, k = 2: lower beyond k u)"),
+            std::string::npos)
+      << resolved;
+  const std::string unresolved =
+      r::peer_markdown({{"peers", r::peer_section(metrics, peer_claims("OtherSPH 2.1"), study(0.04, 0.03), nullptr)}});
+  EXPECT_NE(unresolved.find("lower front L\\* RMS (0.050 against 0.070; u = 0.05, k = 2: cannot tell)"),
+            std::string::npos)
+      << unresolved;
 }
 
 }  // namespace
