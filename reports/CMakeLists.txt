@@ -27,7 +27,7 @@ add_library(wcbsmpm_validation STATIC
   validation/impact_pressure.cpp)
 target_include_directories(wcbsmpm_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wcbsmpm_validation
-  PUBLIC wcbsmpm_tables nlohmann_json::nlohmann_json
+  PUBLIC wcbsmpm_tables wcbsmpm_case nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt wcbsmpm_warnings)
 
 add_executable(wcbsmpm-validate validation/validate_main.cpp)

@@ -16,10 +16,11 @@ add_custom_target(wcbsmpm_version
   BYPRODUCTS ${WCBSMPM_VERSION_HEADER}
   COMMENT "version header")
 
-# The case loader alone (TOML + --set overrides → CaseConfig): what the fuzzer links, without the kernels.
-add_library(wcbsmpm_case src/case_config.cpp)
+# The case loader alone (TOML + --set overrides → CaseConfig) and a run's description (run.json from its manifest):
+# what the fuzzers and the validation tool link, without the kernels.
+add_library(wcbsmpm_case src/case_config.cpp src/run_description.cpp)
 target_include_directories(wcbsmpm_case PUBLIC include)
-target_link_libraries(wcbsmpm_case PRIVATE fmt::fmt tomlplusplus::tomlplusplus wcbsmpm_warnings)
+target_link_libraries(wcbsmpm_case PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt tomlplusplus::tomlplusplus wcbsmpm_warnings)
 
 add_library(wcbsmpm_solver
   src/bspline_basis.cpp
@@ -28,7 +29,6 @@ add_library(wcbsmpm_solver
   src/grid.cpp
   src/log.cpp
   src/output.cpp
-  src/run_description.cpp
   src/runner.cpp
   src/setup.cpp
   src/stepper_2d.cpp

@@ -34,12 +34,11 @@ struct Entry {
 /// state a B-spline order by that order (C3–C7).
 struct Ledger {
   std::map<long long, std::map<std::string, Entry>> series_by_cell;
-  std::map<long long, std::map<int, std::pair<const RunData*, const RunMetrics*>>> by_cell;
-  std::map<std::pair<long long, int>, std::string> series_of_order;
-  bool states_orders = false;  ///< some series states a B-spline order: the order claims apply
+  std::map<long long, std::map<int, Entry>> by_cell;
+  /// Some series states a B-spline order: the order claims apply.
+  bool states_orders() const { return !by_cell.empty(); }
   static long long key(double cell_m) { return std::llround(cell_m * 1e9); }
   static double cell(long long k) { return static_cast<double>(k) * 1e-9; }
-  const std::string& series(long long cell, int order) const { return series_of_order.at({cell, order}); }
 };
 
 Ledger make_ledger(const std::vector<RunData>& runs, const std::vector<RunMetrics>& metrics) {
@@ -49,20 +48,18 @@ Ledger make_ledger(const std::vector<RunData>& runs, const std::vector<RunMetric
     const RunSettings& s = runs[i].settings;
     if (!s.in_series() || runs[i].status != "completed") continue;
     const long long cell = Ledger::key(s.cell_m);
-    const std::string series = s.series.empty() ? fmt::format("wcbsmpm-q{}", s.order) : s.series;
+    const std::string series = s.series_name();
     Entry& e = l.series_by_cell[cell][series];
     if (e.run != nullptr)
       throw std::runtime_error("two runs of series " + series + " at the same Δ: " + e.run->folder + " and " +
                                runs[i].folder);
     e = {&runs[i], &metrics[i], series, s.native, s.states_order, s.order};
     if (!s.states_order) continue;
-    l.states_orders = true;
-    auto& slot = l.by_cell[cell][s.order];
-    if (slot.first != nullptr)
+    Entry& slot = l.by_cell[cell][s.order];
+    if (slot.run != nullptr)
       throw std::runtime_error("two runs with q = " + std::to_string(s.order) + " and the same Δ: " +
-                               slot.first->folder + " and " + runs[i].folder);
-    slot = {&runs[i], &metrics[i]};
-    l.series_of_order[{cell, s.order}] = series;
+                               slot.run->folder + " and " + runs[i].folder);
+    slot = e;
   }
   return l;
 }
@@ -253,7 +250,7 @@ Claim claim_c1(const Ledger& l, const Uncertainties& u) {
       "C1",
       "Front position L*(T*) agrees with the experiment; the time the front reaches the right wall agrees; "
       "early on the simulated front is slightly slower than the experiment, later slightly faster.",
-      l.states_orders ? fmt::format("For q = 2 and 3 at each Δ: {} (q = 1: reported against the sanity bounds {:.1f} "
+      l.states_orders() ? fmt::format("For q = 2 and 3 at each Δ: {} (q = 1: reported against the sanity bounds {:.1f} "
                                     "and ±{:.1f}).",
                                     bounds, tolerance::sanity_front_rms, tolerance::sanity_front_arrival)
                       : fmt::format("For each series at each resolution: {}.", bounds),
@@ -308,7 +305,7 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
                   "H* read as the volume depth where the run gives it (a layer's surface; a sheet falling from the "
                   "closed ceiling counts its volume, not its height); H1 ends the window lower than it starts, H2–H4 "
                   "rise. The paper's rule (the largest particle y) is reported beside it, not counted.",
-                  l.states_orders ? "q = 1, 2, 3" : "each series", tolerance::gauge_rms_pre_reflection),
+                  l.states_orders() ? "q = 1, 2, 3" : "each series", tolerance::gauge_rms_pre_reflection),
       Verdict::inconclusive,
       "",
       std::nullopt,
@@ -359,7 +356,7 @@ Claim claim_c2(const Ledger& l, const Uncertainties& u) {
 // ---- C3 and C4: trends with order per Δ ------------------------------------------------------------
 
 /// The consecutive orders run at one Δ, (lower, higher).
-std::vector<std::pair<int, int>> order_pairs(const std::map<int, std::pair<const RunData*, const RunMetrics*>>& o) {
+std::vector<std::pair<int, int>> order_pairs(const std::map<int, Entry>& o) {
   std::vector<std::pair<int, int>> p;
   for (auto it = o.begin(); it != o.end() && std::next(it) != o.end(); ++it)
     p.emplace_back(it->first, std::next(it)->first);
@@ -390,10 +387,10 @@ Claim claim_c3(const Ledger& l, const Uncertainties& u) {
     const double cell = Ledger::cell(key);
     std::vector<ClaimComparison> cs;
     for (const auto& [lo, hi] : order_pairs(orders)) {
-      const RunMetrics& a = *orders.at(lo).second;
-      const RunMetrics& b = *orders.at(hi).second;
-      const std::string& s_lo = l.series(key, lo);
-      const std::string& s_hi = l.series(key, hi);
+      const RunMetrics& a = *orders.at(lo).metrics;
+      const RunMetrics& b = *orders.at(hi).metrics;
+      const std::string& s_lo = orders.at(lo).series;
+      const std::string& s_hi = orders.at(hi).series;
       cs.push_back(ordered(u, "front_rms_L_star", fmt::format("front L* RMS q = {} < q = {}", hi, lo), s_hi,
                            b.front.window.rms, s_lo, a.front.window.rms, cell));
       // The gauge score's u: the mean of its gauges' u_num (fully correlated, the conservative bound).
@@ -441,11 +438,11 @@ Claim claim_c4(const Ledger& l, const Uncertainties& u) {
     const double cell = Ledger::cell(key);
     std::vector<ClaimComparison> cs;
     for (const auto& [lo, hi] : order_pairs(orders))
-      for (const auto& [name, g] : orders.at(hi).second->gauges) {
-        const auto other = orders.at(lo).second->gauges.find(name);
-        if (other == orders.at(lo).second->gauges.end()) continue;
+      for (const auto& [name, g] : orders.at(hi).metrics->gauges) {
+        const auto other = orders.at(lo).metrics->gauges.find(name);
+        if (other == orders.at(lo).metrics->gauges.end()) continue;
         cs.push_back(ordered(u, name + "_tv_per_t_star", fmt::format("{} TV per T* q = {} < q = {}", name, hi, lo),
-                             l.series(key, hi), g.tv_whole, l.series(key, lo), other->second.tv_whole, cell));
+                             orders.at(hi).series, g.tv_whole, orders.at(lo).series, other->second.tv_whole, cell));
       }
     c.checks.push_back(ordering_check(cell, std::move(cs)));
   }
@@ -471,7 +468,7 @@ Claim claim_cost(const Ledger& l, const char* id, const char* statement) {
   std::string detail;
   for (const auto& [cell, orders] : l.by_cell)
     for (const auto& [q, rm] : orders) {
-      const RunCost& cost = rm.first->cost;
+      const RunCost& cost = rm.run->cost;
       detail += fmt::format("{}q{} Δ {:g}: {:.3f} ms/step ({} thread{})", detail.empty() ? "" : "; ", q,
                             Ledger::cell(cell), cost.ms_per_step, cost.threads, cost.threads == 1 ? "" : "s");
     }
@@ -522,9 +519,9 @@ Claim claim_c7(const Ledger& l) {
       static_assert(std::size(velocity_snapshot_times_s) == std::size(tolerance::velocity_order_resolution));
       for (std::size_t i = 0; i < std::size(velocity_snapshot_times_s); ++i) {
         const double t = velocity_snapshot_times_s[i];
-        const Snapshot s1 = snapshot_at(*orders.at(1).first, t, time_match_s);
-        const Snapshot s2 = snapshot_at(*orders.at(2).first, t, time_match_s);
-        const Snapshot s3 = snapshot_at(*orders.at(3).first, t, time_match_s);
+        const Snapshot s1 = snapshot_at(*orders.at(1).run, t, time_match_s);
+        const Snapshot s2 = snapshot_at(*orders.at(2).run, t, time_match_s);
+        const Snapshot s3 = snapshot_at(*orders.at(3).run, t, time_match_s);
         const double d12 = compare_velocity_fields(s1, s2, bin).relative_rms;
         const double d23 = compare_velocity_fields(s2, s3, bin).relative_rms;
         // The resolution is k u of the difference d12 − d23 (velocity_order_verdict's rule, restated as one).
@@ -571,7 +568,7 @@ std::vector<Claim> evaluate_claims(const std::vector<RunData>& runs, const std::
   const Ledger l = make_ledger(runs, metrics);
   const Uncertainties u(uncertainties);
   // The order claims are about the B-spline order: only runs that state one have them.
-  if (!l.states_orders) return {claim_c1(l, u), claim_c2(l, u)};
+  if (!l.states_orders()) return {claim_c1(l, u), claim_c2(l, u)};
   return {claim_c1(l, u),
           claim_c2(l, u),
           claim_c3(l, u),

@@ -211,7 +211,7 @@ const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, int order
 const QuantityGridStudy* find_quantity(const DambreakGridStudy& study, const std::string& series,
                                        const std::string& name) {
   for (const auto& o : study.orders)
-    if (o.series == series || (o.series.empty() && o.native && series == fmt::format("wcbsmpm-q{}", o.order)))
+    if (o.series == series)
       for (const auto& q : o.quantities)
         if (q.name == name) return &q;
   return nullptr;
@@ -308,7 +308,7 @@ DambreakGridStudy dambreak_grid_study(const std::vector<RunData>& runs, const Ex
     }
     if (!first) first = &r;
     selected.push_back({r.label, r.folder, r.settings.order, r.settings.cell_m, representative_cell_size(r.settings),
-                        dambreak_quantities(r, experiment, options.quantities), r.settings.series, r.settings.solver,
+                        dambreak_quantities(r, experiment, options.quantities), r.settings.series_name(), r.settings.solver,
                         r.settings.native});
   }
   const std::vector<ExperimentalValue> data =

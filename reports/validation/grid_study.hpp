@@ -97,7 +97,7 @@ struct QuantityGridStudy {
 /// One refinement series over its grids: a basis order of wcbsmpm's runs, or another solver's series.
 struct OrderGridStudy {
   int order = 0;        ///< the B-spline order of a wcbsmpm series (0 for another solver's)
-  std::string series;   ///< e.g. "wcbsmpm-q2", "pysph-wcsph"; "" for a wcbsmpm order means "wcbsmpm-q<order>"
+  std::string series;   ///< e.g. "wcbsmpm-q2", "pysph-wcsph"
   std::string solver;
   bool native = true;   ///< wcbsmpm's own runs
   /// "q = 2" for a wcbsmpm order, the series name otherwise.

@@ -118,6 +118,8 @@ struct ImpactRow {
   int order = 0;
   double cell_m = 0.0;
   ImpactMetrics metrics;
+  std::string series;  ///< RunSettings::series_name
+  bool native = true;  ///< a wcbsmpm run ("runs" of impact_pressure.json; else "peer_runs")
 };
 
 /// impact_pressure.md: per run the first-impact peaks (raw and filtered) against Table 2, the impact time against

@@ -1,6 +1,8 @@
 // Implementation of run_folder.hpp: manifest.json and probes.csv of a solver run.
 #include "validation/run_folder.hpp"
 
+#include "wcbsmpm/run_description.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -41,6 +43,8 @@ double number(const json& j, std::initializer_list<const char*> path, const std:
 }  // namespace
 
 bool RunSettings::is_paper_setup() const { return variant().empty(); }
+
+std::string RunSettings::series_name() const { return series.empty() ? fmt::format("wcbsmpm-q{}", order) : series; }
 
 std::string RunSettings::variant() const {
   std::string v;
@@ -101,29 +105,6 @@ RunSettings settings_from_case(const json& c) {
 
 namespace {
 
-/// run.json of a wcbsmpm folder that has none (written before the format): what its manifest states.
-RunDescription description_from_manifest(const RunSettings& s, const RunCost& cost, const json& manifest) {
-  RunDescription d;
-  d.solver = "wcbsmpm";
-  if (manifest.contains("solver") && manifest["solver"].is_object() && manifest["solver"].contains("version") &&
-      manifest["solver"]["version"].is_string())
-    d.solver += " " + manifest["solver"]["version"].get<std::string>();
-  d.case_key = lobovsky2014_h300.key;
-  d.dimension = s.dim;
-  d.resolution_m = s.cell_m;
-  d.series = fmt::format("wcbsmpm-q{}", s.order);
-  d.release = s.has_gate && s.gate_speed_m_per_s > 0.0 ? "gate" : "instantaneous";
-  if (d.release == "gate") d.gate_speed_m_per_s = s.gate_speed_m_per_s;
-  d.bspline_order = s.order;
-  d.particle_spacing_m = s.spacing_x_m / s.particles_per_cell;
-  d.wall_standoff_m = 0.5 * d.particle_spacing_m;
-  d.wall_time_s = cost.wall_time_s;
-  d.n_steps = cost.n_steps;
-  d.n_particles = cost.n_particles;
-  d.threads = cost.threads;
-  return d;
-}
-
 /// The settings of another solver's run: what run.json states, the tank of its case.
 RunSettings settings_from_description(const RunDescription& d) {
   RunSettings s;
@@ -181,8 +162,14 @@ RunData load_run(const std::string& folder) {
     r.cost.n_steps = static_cast<long long>(number(m, {"n_steps"}, manifest_path));
     r.cost.threads = static_cast<int>(number(m, {"threads"}, manifest_path));
     r.cost.n_particles = static_cast<long long>(number(m, {"n_particles"}, manifest_path));
-    r.description = fs::exists(description_path) ? read_run_description(description_path)
-                                                 : description_from_manifest(r.settings, r.cost, m);
+    // A folder written before the format has no run.json: the one `wcbsmpm run` writes now, from its manifest.
+    if (fs::exists(description_path)) {
+      r.description = read_run_description(description_path);
+    } else {
+      const json d = run_description(m);
+      if (d.is_null()) fail(manifest_path, "not a dam break in the Lobovský tank (1.61 m long, h0 = 0.3 m, gauges)");
+      r.description = parse_run_description(d, manifest_path + " (its run description)");
+    }
     r.settings.series = r.description.series;  // the solver stays "wcbsmpm", whatever version wrote the run
     const std::string variant = r.settings.variant();
     r.label = fmt::format("q{}_d{:g}{}{}", r.settings.order, r.settings.cell_m, variant.empty() ? "" : "_", variant);

@@ -63,6 +63,8 @@ struct RunSettings {
     const double standoff = std::isnan(wall_standoff_m) ? 0.5 * spacing_x_m / particles_per_cell : wall_standoff_m;
     return (tank_length_m - standoff) / h0_m;
   }
+  /// The refinement series: `series`, or "wcbsmpm-q<order>" where it is unset (a RunSettings made by hand).
+  std::string series_name() const;
   /// A member of its refinement series: any solver's run as its run.json states it; a wcbsmpm run only in the
   /// paper's set-up (its sensitivity variants are not refinement studies).
   bool in_series() const { return !native || is_paper_setup(); }

@@ -150,8 +150,6 @@ int main(int argc, char** argv) {
     }
     // The wall pressure sensors of the runs that have them: impact_pressure.json and .md.
     std::vector<v::ImpactRow> impacts;
-    std::vector<bool> impact_native;
-    std::vector<std::string> impact_series;
     const std::string reference_pressure = reference_dir + "/lobovsky2014_h300";
     const auto band = wcbsmpm::tables::read_pressure_band(reference_pressure + "/pressure_S2_percentiles.csv");
     const auto peaks = v::read_peak_percentiles(reference_pressure + "/pressure_peak_percentiles.csv");
@@ -160,25 +158,23 @@ int main(int argc, char** argv) {
       if (record.t_star.empty()) continue;
       const auto wall = r.gauges.find(v::ImpactDefinitions{}.wall_gauge);
       const std::vector<double> none;
-      v::ImpactRow row{r.label, r.settings.order, r.settings.cell_m, {}};
+      v::ImpactRow row{r.label, r.settings.order, r.settings.cell_m, {}, r.settings.series_name(), r.settings.native};
       row.metrics = v::impact_metrics(record, r.settings.cell_m, r.settings.h0_m, r.settings.gravity_m_per_s2,
                                       r.settings.rho0_kg_per_m3, wall != r.gauges.end() ? wall->second.t_star : none,
                                       wall != r.gauges.end() ? wall->second.value : none, band, peaks);
       impacts.push_back(std::move(row));
-      impact_native.push_back(r.settings.native);
-      impact_series.push_back(r.settings.series);
     }
     if (!impacts.empty()) {
       nlohmann::json p;
       p["tool"] = "wcbsmpm-validate";
       p["runs"] = nlohmann::json::array();
       p["peer_runs"] = nlohmann::json::array();
-      for (std::size_t i = 0; i < impacts.size(); ++i)
-        p[impact_native[i] ? "runs" : "peer_runs"].push_back({{"label", impacts[i].label},
-                                                              {"order", impacts[i].order},
-                                                              {"cell_m", impacts[i].cell_m},
-                                                              {"series", impact_series[i]},
-                                                              {"impact", v::to_json(impacts[i].metrics)}});
+      for (const auto& row : impacts)
+        p[row.native ? "runs" : "peer_runs"].push_back({{"label", row.label},
+                                                        {"order", row.order},
+                                                        {"cell_m", row.cell_m},
+                                                        {"series", row.series},
+                                                        {"impact", v::to_json(row.metrics)}});
       files.emplace_back("impact_pressure.json", p.dump(2) + "\n");
       files.emplace_back("impact_pressure.md", v::impact_markdown(impacts));
     }

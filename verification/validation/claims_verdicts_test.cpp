@@ -49,6 +49,7 @@ v::DambreakGridStudy study(const std::vector<int>& orders, const std::vector<std
   for (int q : orders) {
     v::OrderGridStudy o;
     o.order = q;
+    o.series = "wcbsmpm-q" + std::to_string(q);
     o.cell_m = {0.005, 0.01, 0.02, 0.04};
     for (const auto& name : names) {
       v::QuantityGridStudy g;
